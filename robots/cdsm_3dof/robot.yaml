@@ -133,7 +133,8 @@ controllers:
     # three poles at -5 rad/s (Table 3's Lambda) on each joint's effective inertia at q_d(0), the
     # nominal M_ii plus the ball screws reflected through the cables: (7.664, 3.178, 0.330) kg·m².
     # Kp = 3 J w^2, Ki = J w^3, Kd = 3 J w - F. A test recomputes these values from the rule.
-    # The run starts with the PID holding the arm at rest at q(0): integral = g(q(0)) / Ki (simulation.py).
+    # The PID starts at t = 0 with an empty integral, as the theorems start from pi_hat(0) and vs_hat(0):
+    # a model-free baseline has no g(q(0)) to preload, so the arm sags for ~0.4 s (simulation.py, tested).
     source: "assumption: Sec. 6.2.4 says 'well-tuned PID' without gains; pole placement at Table 3's Lambda (see above)"
     values: {Kp_1: 574.77, Kp_2: 238.36, Kp_3: 24.73, Ki_1: 957.95, Ki_2: 397.27, Ki_3: 41.21,
              Kd_1: 114.45, Kd_2: 47.17, Kd_3: 4.45, Lambda1: 1, K_s: 3, K_r: 2}

@@ -44,25 +44,29 @@ def _path_error_mm(sim, start: float, stop: float = math.inf) -> float:
     return float(1e3 * rec["truth.path_error_m"][(t > start) & (t <= stop)].mean())
 
 
-def test_path_errors_against_the_pid_baseline() -> None:
+def test_both_theorems_beat_the_pid_on_the_path_error() -> None:
     """Sec. 6.2.4 against the pole-placement PID (pid_tuning.py, not tuned on this metric).
 
-    Mean path error: Theorem 1 3.2 mm < PID 5.5 mm < Theorem 2 9.0 mm; the paper's claim holds for
-    Theorem 1 only. Every run starts 55 mm off the path (the 0.15 rad offset), which dominates the
-    means and sets every maximum. Theorem 2 reaches its sliding surface within 0.1 s, and on it
-    q_tilde decays as exp(-Lambda t) whatever K_D and vs_hat are (16): Table 4's Lambda = 0.8 is a
-    1.25 s time constant against the 5 rad/s of Theorem 1 and of the PID, so its first two seconds
-    alone add more to the 8 s mean than the PID's whole run."""
+    Mean path error: Theorem 1 3.2 mm < Theorem 2 9.0 mm < PID 9.4 mm; maximum: 55 mm (the 0.15 rad
+    start offset) for both theorems, 116 mm for the PID. Each controller starts from its own initial
+    state: the theorems know 0.9 g through pi_hat(0), the model-free PID knows none, so the arm sags
+    for 0.4 s until the integral has built the holding torque. Theorem 2's margin is thin: on its
+    sliding surface q_tilde decays as exp(-Lambda t) whatever K_D and vs_hat are (16), and Table 4's
+    Lambda = 0.8 is a 1.25 s time constant. Once its integral holds g, the PID tracks the smooth path
+    better than both (the adaptive laws keep pi_hat ~10 % off, as the paper's Fig. 9 and 14 show)."""
+    mean, peak = "ee_path_err_mean_mm", "ee_path_err_max_mm"
+    for step in (1.0, 0.5):  # ms: the plant step and its half
+        pid, t1, t2 = (finished_run(c, plant_step=step) for c in ("pid", "theorem1", "theorem2"))
+        assert t1.metrics()[mean] < t2.metrics()[mean] < pid.metrics()[mean]
+        for sim in (t1, t2):  # the theorems' maximum is the start offset, not a tracking figure
+            assert sim.metrics()[peak] < 1.05 * 1e3 * sim.record()["truth.path_error_m"][0]
+            assert sim.metrics()[peak] < 0.6 * pid.metrics()[peak]
     pid, t1, t2 = finished_run("pid"), finished_run("theorem1"), finished_run("theorem2")
-    mean = "ee_path_err_mean_mm"
-    assert t1.metrics()[mean] < pid.metrics()[mean] < t2.metrics()[mean]
-    for sim in (pid, t1, t2):  # the maximum is the start offset, not a tracking figure
-        assert sim.metrics()["ee_path_err_max_mm"] < 1.05 * 1e3 * sim.record()["truth.path_error_m"][0]
+    assert min(_path_error_mm(t1, 3.0), _path_error_mm(t2, 3.0)) > 1.2 * _path_error_mm(pid, 3.0)
     rec = t2.record()
     err = np.linalg.norm([rec[f"reference.q{j}"] - rec[f"truth.q{j}"] for j in (1, 2, 3)], axis=0)
     at = {s: err[np.searchsorted(rec["t"], s)] for s in (1.0, 2.0)}
     assert math.isclose(at[2.0] / at[1.0], math.exp(-0.8), rel_tol=0.1)
-    assert 2.0 / 8.0 * _path_error_mm(t2, 0.0, 2.0) > pid.metrics()[mean]
 
 
 def test_adaptive_parameters_move_but_do_not_converge() -> None:

@@ -106,11 +106,20 @@ def test_pid_preset_is_the_pole_placement_rule(desc, reference) -> None:
         assert np.allclose(np.roots(poly), -w, atol=1e-3 * w)
 
 
-def test_pid_starts_holding_the_arm() -> None:
-    """At rest at q(0) under the PID means its integral carries g(q(0)); started from zero the arm
-    first dropped (0.2 rad on joint 3, 42 mm off the path after 0.2 s) even without an initial offset."""
-    rec = finished_run("pid", initial_error=0.0).record()
-    assert 1e3 * rec["truth.path_error_m"][rec["t"] <= 0.4].max() < 2.0
+def test_pid_starts_from_an_empty_integral_and_learns_gravity(reference) -> None:
+    """Started at t = 0 like the theorems, the model-free PID has no g: from rest at q_d(0) (no
+    offset) the arm first falls (gravity does positive work, g . dq < 0) by ~55 mm within 0.5 s,
+    then the integral takes over the holding torque, Ki int(q_tilde) -> g(q) (within 1.5 N·m at 8 s)."""
+    sim = finished_run("pid", initial_error=0.0)
+    rec = sim.record()
+    t, path_mm = rec["t"], 1e3 * rec["truth.path_error_m"]
+    q = np.column_stack([rec[f"truth.q{j}"] for j in (1, 2, 3)])
+    q0 = reference.at(0.0)[0]
+    assert float(sim.plant.gravity(q0) @ (q[np.searchsorted(t, 0.05)] - q0)) < 0.0
+    assert path_mm[t <= 0.5].max() > 40.0
+    assert path_mm[t > 3.0].mean() < 2.0
+    ki = np.array([sim.params[f"Ki_{j}"] for j in (1, 2, 3)])
+    assert np.allclose(ki * sim.high.integral, sim.plant.gravity(sim.plant.state.q), atol=1.5)
 
 
 def _internal_force_step(desc, cable_damping: float) -> tuple[list[float], float]:
