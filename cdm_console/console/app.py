@@ -18,6 +18,7 @@ from collections.abc import Callable
 import viser
 
 from cdm_console.console.calibrate_tab import CalibrateTab
+from cdm_console.console.framing import frame_camera
 from cdm_console.console.panels.charts import ChartsPanel
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.panels.presets import PresetsPanel
@@ -25,7 +26,7 @@ from cdm_console.console.panels.run import RunPanel
 from cdm_console.console.panels.status import StatusPanel, ViewStats
 from cdm_console.console.panels.tune import TunePanel
 from cdm_console.console.runtime import Runtime
-from cdm_console.console.scene import RobotScene, frame_camera, urdf_path
+from cdm_console.console.scene import RobotScene, urdf_path
 from cdm_console.console.sessions_tab import SessionsTab
 from cdm_console.console.settings import console_settings
 from cdm_console.registry import RobotKit, get_kit, robot_names

@@ -76,17 +76,3 @@ class RobotScene:
         self._paths.remove()
         self._ghost.remove()
         self._frame.remove()  # takes the URDF's frames and meshes with it
-
-
-def frame_camera(server: viser.ViserServer, snapshot: Snapshot) -> None:
-    """Point every new client's camera at the robot, looking along +y at its x–z plane."""
-    points = [c.points_world_m for c in snapshot.cables]
-    if snapshot.tip_world_m is not None:
-        points.append(np.asarray(snapshot.tip_world_m).reshape(1, 3))
-    cloud = np.vstack([*points, np.zeros((1, 3))])
-    low, high = cloud.min(axis=0), cloud.max(axis=0)
-    centre = 0.5 * (low + high)
-    extent = max(float(np.max(high - low)), 0.1)
-    server.initial_camera.look_at = tuple(centre)
-    server.initial_camera.position = tuple(centre + np.array([0.0, -1.6 * extent, 0.2 * extent]))
-    server.initial_camera.up = (0.0, 0.0, 1.0)
