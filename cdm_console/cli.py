@@ -56,6 +56,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser("bench", help="real-time factor of each experiment run headless")
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
+    bench.add_argument("--all-controllers", action="store_true",
+                       help="time every controller of each experiment, not only the robot's default one")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -173,16 +175,18 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """Time every experiment of every (chosen) robot with its default controller."""
+    """Time every experiment of every (chosen) robot with its default controller (or all of them)."""
     print(f"{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x real time':>12s}")
     for robot in args.robot or robot_names():
         kit = get_kit(robot)
+        controllers = kit.controllers if args.all_controllers else (kit.default_controller,)
         kit.build(kit.default_experiment, kit.default_controller).step()  # load compiled kernels before timing
         for experiment in kit.experiments:
-            sim = kit.build(experiment, kit.default_controller)
-            wall = run_to_end(sim)
-            print(f"{robot:12s} {experiment:14s} {kit.default_controller:12s} {sim.t:7.1f} {wall:8.2f} "
-                  f"{sim.t / max(wall, 1e-9):12.1f}", flush=True)
+            for controller in controllers:
+                sim = kit.build(experiment, controller)
+                wall = run_to_end(sim)
+                print(f"{robot:12s} {experiment:14s} {controller:12s} {sim.t:7.1f} {wall:8.2f} "
+                      f"{sim.t / max(wall, 1e-9):12.1f}", flush=True)
     return 0
 
 

@@ -9,6 +9,7 @@ import sys
 import numpy as np
 import pytest
 
+from cdm_console.cli import main
 from cdm_console.params import ParamError
 from cdm_console.registry import get_kit
 
@@ -113,3 +114,12 @@ def test_every_recorded_column_has_a_unit_in_the_metadata() -> None:
     units = sim.metadata()["column_units"]
     assert set(units) == set(sim.record())
     assert units["truth.tension1"] == "N" and units["command.mu2"] == "N·m" and units["truth.q3"] == "rad"
+
+
+def test_bench_times_every_controller_of_the_charging_run(capsys) -> None:
+    """`cdm-console bench --robot cdsm_3dof --all-controllers`: one line per controller, a real-time
+    factor each (the figure itself is a benchmark, never asserted here)."""
+    assert main(["bench", "--robot", "cdsm_3dof", "--all-controllers"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[1:]]
+    assert [row[2] for row in rows] == list(KIT.controllers)
+    assert all(row[:2] == ["cdsm_3dof", "charging"] and float(row[3]) == 8.0 and float(row[5]) > 0 for row in rows)
