@@ -48,6 +48,8 @@ def _css(rgb: tuple[int, int, int]) -> str:
 def legend_html(low_limit_n: float, high_limit_n: float) -> str:
     """An HTML colour bar 0 → F_0 → max with the slack swatch, for the scene's legend panel."""
     low_frac = 100.0 * low_limit_n / max(high_limit_n, 1e-9)
+    # centred on its mark, unless the mark is so near 0 that the label would cover the "0"
+    shift = "-50%" if low_frac >= 15.0 else "0"
     stops = [f"{_css(LOW_RGB[0])} 0%", f"{_css(LOW_RGB[1])} {low_frac:.1f}%"]
     for k, rgb in enumerate(OK_RGB):
         stops.append(f"{_css(rgb)} {low_frac + (100.0 - low_frac) * k / (len(OK_RGB) - 1):.1f}%")
@@ -57,7 +59,8 @@ def legend_html(low_limit_n: float, high_limit_n: float) -> str:
         f'<div style="height:10px;border-radius:2px;background:linear-gradient(to right,{",".join(stops)})"></div>'
         '<div style="position:relative;height:1.2em">'
         '<span style="position:absolute;left:0">0</span>'
-        f'<span style="position:absolute;left:{low_frac:.1f}%;transform:translateX(-50%)">F₀ {low_limit_n:g} N</span>'
+        f'<span style="position:absolute;left:{low_frac:.1f}%;transform:translateX({shift})">'
+        f"F₀ {low_limit_n:g} N</span>"
         f'<span style="position:absolute;right:0">{high_limit_n:g} N</span></div>'
         f'<div><span style="display:inline-block;width:10px;height:10px;background:{_css(SLACK_RGB)}"></span> slack'
         f' &nbsp; <span style="display:inline-block;width:10px;height:10px;background:{_css(LOW_RGB[0])}"></span>'

@@ -19,6 +19,8 @@ def test_colour_map_bands() -> None:
     assert tension_rgb(100.0, 10.0, 58.0) == OK_RGB[-1]  # clipped above the map
     assert [tension_state(f, 10.0) for f in (0.0, 9.9, 10.0)] == ["slack", "low", "ok"]
     assert "F₀ 10 N" in legend_html(10.0, 58.0) and "58 N" in legend_html(10.0, 58.0)
+    assert "translateX(-50%)\">F₀ 10 N" in legend_html(10.0, 58.0)  # centred on its mark (17 %) ...
+    assert "translateX(0)\">F₀ 100 N" in legend_html(100.0, 1500.0)  # ... unless that would cover "0" (7 %)
 
 
 def test_cable_labels_flag_low_and_slack_cables() -> None:
