@@ -77,16 +77,20 @@ def test_adaptive_parameters_move_but_do_not_converge() -> None:
         assert err[-1] != err[0] and 0.5 * err[0] < err[-1] < 1.5 * err[0]
 
 
-def test_theorem2_loses_the_line_start_only_when_the_capstan_direction_is_ignored() -> None:
-    """Sec. 6.2.3: at 5-6 s Theorem 2's error grows, Theorem 1's does not. At P1 joints 2 and 3 reverse,
-    so the capstan friction flips; a controller using the paper's L = e^(+mu phi) (eq. A2) does not see
-    it. Theorem 1's fixed rho covers the step; Theorem 2's adaptive bound, leaked down, does not."""
+def test_theorem2_loses_the_line_start() -> None:
+    """Sec. 6.2.3: at 5-6 s (the line starts at P1, the acceleration jumps) Theorem 2's error grows,
+    Theorem 1's does not. With the paper's L = e^(+mu phi) (eq. A2) in the controller the joint error
+    says so: joints 2 and 3 reverse at P1, the capstan friction flips and the controller does not see
+    it; Theorem 1's fixed rho covers the step, Theorem 2's adaptive bound, leaked down, does not.
+    With the sliding direction in J_hat (the default) the bump is in the path error only (Theorem 2's
+    doubles, Theorem 1's +9 %): its joint error is still decaying from the start offset as
+    exp(-0.8 t), 55 % per second, which hides the bump in joint space."""
     t1, t2 = finished_run("theorem1", capstan_model="paid_out"), finished_run("theorem2", capstan_model="paid_out")
     assert _window_error(t2, 5.0, 6.0) > 1.1 * _window_error(t2, 4.0, 5.0)
     assert _window_error(t1, 5.0, 6.0) < 1.05 * _window_error(t1, 4.0, 5.0)
-    # with the sliding direction in J_hat (the default) Theorem 2 keeps converging through P1 and
-    # Theorem 1's error creeps up by less than a fifth: no bump for either
     t1, t2 = finished_run("theorem1"), finished_run("theorem2")
+    assert _path_error_mm(t2, 5.0, 6.0) > 1.5 * _path_error_mm(t2, 4.0, 5.0)
+    assert _path_error_mm(t1, 5.0, 6.0) < 1.2 * _path_error_mm(t1, 4.0, 5.0)
     assert _window_error(t2, 5.0, 6.0) < _window_error(t2, 4.0, 5.0)
     assert _window_error(t1, 5.0, 6.0) < 1.2 * _window_error(t1, 4.0, 5.0)
 
