@@ -135,6 +135,7 @@ controllers:
     # Kp = 3 J w^2, Ki = J w^3, Kd = 3 J w - F. A test recomputes these values from the rule.
     # The PID starts at t = 0 with an empty integral, as the theorems start from pi_hat(0) and vs_hat(0):
     # a model-free baseline has no g(q(0)) to preload, so the arm sags for ~0.4 s (simulation.py, tested).
+    # `--set pid_start=holding` preloads the nominal g(q(0)) instead; Theorem 2 then loses (tested).
     source: "assumption: Sec. 6.2.4 says 'well-tuned PID' without gains; pole placement at Table 3's Lambda (see above)"
     values: {Kp_1: 574.77, Kp_2: 238.36, Kp_3: 24.73, Ki_1: 957.95, Ki_2: 397.27, Ki_3: 41.21,
              Kd_1: 114.45, Kd_2: 47.17, Kd_3: 4.45, Lambda1: 1, K_s: 3, K_r: 2}

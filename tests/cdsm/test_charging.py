@@ -69,6 +69,14 @@ def test_both_theorems_beat_the_pid_on_the_path_error() -> None:
     assert math.isclose(at[2.0] / at[1.0], math.exp(-0.8), rel_tol=0.1)
 
 
+def test_a_pid_preloaded_with_gravity_beats_theorem2() -> None:
+    """The comparison hinges on how the PID starts: preloaded with the nominal g(q(0))
+    (pid_start = holding) it tracks from t = 0 and only Theorem 1 beats it (3.2 < 5.5 < 9.0 mm)."""
+    held = finished_run("pid", pid_start="holding").metrics()["ee_path_err_mean_mm"]
+    assert finished_run("theorem1").metrics()["ee_path_err_mean_mm"] < held
+    assert held < finished_run("theorem2").metrics()["ee_path_err_mean_mm"]
+
+
 def test_adaptive_parameters_move_but_do_not_converge() -> None:
     """Sec. 6.2.2: |pi_tilde| stays at a non-null value (0.1 |pi| at the start)."""
     for controller in ("theorem1", "theorem2"):

@@ -122,6 +122,12 @@ def test_pid_starts_from_an_empty_integral_and_learns_gravity(reference) -> None
     assert np.allclose(ki * sim.high.integral, sim.plant.gravity(sim.plant.state.q), atol=1.5)
 
 
+def test_a_pid_started_holding_the_arm_does_not_sag() -> None:
+    """pid_start = holding preloads the integral with the nominal g(q(0)): the arm stays on the path."""
+    rec = finished_run("pid", initial_error=0.0, pid_start="holding").record()
+    assert 1e3 * rec["truth.path_error_m"][rec["t"] <= 0.5].max() < 2.0
+
+
 def _internal_force_step(desc, cable_damping: float) -> tuple[list[float], float]:
     """Max tension error per tick over 6 s, and the arm's drift, when the desired tensions move
     along ker(J) (the arm should stay) under the tension loop of Theorem 3 alone."""

@@ -31,6 +31,10 @@ def _pid_params(preset: dict[str, Any]) -> list[Param]:
             _gain(f"Ki_{j}", preset, 0, 0, 5000, "PID", f"integral gain of joint {j}, N·m/(rad·s)"),
             _gain(f"Kd_{j}", preset, 10, 0, 500, "PID", f"derivative gain of joint {j}", "N·m·s/rad"),
         ]
+    out.append(Param("pid_start", "empty", "", description="the integral at t = 0: 'empty' (a PID started with "
+                     "the run; the arm sags until it holds g) or 'holding' (preloaded with the nominal g(q(0)), "
+                     "as if the PID had held the arm at q(0) before the run)", group="PID",
+                     choices=("empty", "holding"), live=False))
     return out
 
 

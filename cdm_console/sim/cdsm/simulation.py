@@ -22,6 +22,7 @@ from cdm_console.control.cdsm.params import declared
 from cdm_console.control.cdsm.tension_control import TensionController
 from cdm_console.control.cdsm.trajectory import ChargingPath, JointReference
 from cdm_console.model.cdsm.description import CdsmDescription, load_description, perturbed
+from cdm_console.model.cdsm.regressor import regressor
 from cdm_console.model.cdsm.urdf import JOINT_NAMES
 from cdm_console.params import ParamSet
 from cdm_console.sim.cdsm.metrics import charging_metrics, gain_conditions
@@ -96,7 +97,7 @@ class CdsmSimulation:
                                plant_step_s=p.si("plant_step"))
         self.distributor = TensionDistributor()
         q0 = self._ref_table[0].q + p.si("initial_error")
-        self.high = self._high_level()
+        self.high = self._high_level(q0)
         self.low = TensionController(desc.actuator, {k: p[k] for k in ("Lambda1", "K_s", "K_r")})
         # The tension loop runs before t = 0: the cables already carry the first desired tensions,
         # so the RISE term starts from e(0) = 0 (eq. 59) and the arm starts at rest at q(0).
@@ -109,16 +110,22 @@ class CdsmSimulation:
         self._x_prev = self._read_sliders()
         self.recorder = Recorder(COLUMNS, len(ticks))
 
-    def _high_level(self) -> AdaptiveRobust | Pid:
+    def _high_level(self, q0: np.ndarray) -> AdaptiveRobust | Pid:
         p = self.params
         gains = {name: p[name] for name in p.declarations}
-        if self.controller_name == "pid":
-            # Like the theorems, which start from the paper's pi_hat(0) and vs_hat(0), the PID starts
-            # from its own initial state: an empty integral. Anything else would hand the model-free
-            # baseline a gravity model; so it first sags under g(q(0)) until the integral builds up.
-            return Pid(gains)
         # the controller knows the nominal pi (Table 2 and the file's F), never the plant's
         nominal = self.desc.paper_pi(self.desc.joint_friction)
+        if self.controller_name == "pid":
+            # Like the theorems, which start from the paper's pi_hat(0) and vs_hat(0), the PID starts
+            # by default from its own initial state, an empty integral: the model-free baseline has
+            # no g, so the arm first sags until the integral holds it. 'holding' preloads the
+            # nominal g(q(0)), as a PID that held the arm at q(0) before the run would have.
+            if p["pid_start"] == "empty":
+                return Pid(gains)
+            zero = np.zeros(3)
+            hold = regressor(np.array(self.desc.arm.lengths_m), q0, zero, zero, zero) @ nominal
+            ki = np.array([gains[f"Ki_{j}"] for j in (1, 2, 3)])
+            return Pid(gains, integral=np.divide(hold, ki, out=np.zeros(3), where=ki > 0))
         pi0 = p["pi_hat0_scale"] * nominal
         if self.controller_name == "theorem1":
             return AdaptiveRobust(1, self.desc.arm.lengths_m, gains, pi0, np.full(13, -np.inf), np.full(13, np.inf))
