@@ -11,8 +11,11 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from playwright.sync_api import Browser, Page
 
 from cdm_console.console.app import ConsoleApp
+
+from .operator import open_console
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -48,3 +51,10 @@ def screenshots(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Where the tests' screenshots go; set CDM_CONSOLE_SCREENSHOTS=static to refresh the README's."""
     return Path(os.environ.get("CDM_CONSOLE_SCREENSHOTS") or tmp_path_factory.mktemp("screenshots"))
 
+
+@pytest.fixture
+def page(console: ConsoleApp, browser: Browser) -> Iterator[Page]:
+    """One browser tab on the module's console, closed after the test."""
+    tab = open_console(browser, console, VIEWPORT)
+    yield tab
+    tab.close()

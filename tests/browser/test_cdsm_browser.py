@@ -8,27 +8,18 @@ switching to Theorem 2 brings its gains and plots; a typed gain reaches the runn
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
-from playwright.sync_api import Browser, Page
+from playwright.sync_api import Page
 
 from cdm_console.console.app import ConsoleApp
 
-from .conftest import VIEWPORT
-from .operator import canvas_pixels, choose, clear_notifications, client_of, open_console, open_tab, project, slider
+from .operator import canvas_pixels, choose, clear_notifications, client_of, open_tab, project, slider
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
-
-
-@pytest.fixture
-def page(console: ConsoleApp, browser: Browser) -> Iterator[Page]:
-    tab = open_console(browser, console, VIEWPORT)
-    yield tab
-    tab.close()
 
 
 def _running(app: ConsoleApp, robot: str, controller: str) -> bool:

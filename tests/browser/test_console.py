@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +17,6 @@ from playwright.sync_api import Browser, Page
 
 from cdm_console.console.app import ConsoleApp
 
-from .conftest import VIEWPORT
 from .operator import (
     canvas_pixels,
     caught_up,
@@ -64,14 +63,6 @@ def check_robot_rendered(page: Page, app: ConsoleApp, screenshots: Path) -> None
     page.locator("label").filter(has_text="Show links").click()
     changed = np.abs(with_links.astype(int) - without_links.astype(int)).sum(axis=2) > 40
     assert changed.mean() > 0.005, f"hiding the links changed only {100 * changed.mean():.2f} % of the view"
-
-
-@pytest.fixture
-def page(console: ConsoleApp, browser: Browser) -> Iterator[Page]:
-    """One browser tab on the console, closed after the test."""
-    tab = open_console(browser, console, VIEWPORT)
-    yield tab
-    tab.close()
 
 
 def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) -> None:
