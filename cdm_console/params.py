@@ -208,13 +208,16 @@ class ParamSet:
             known = ", ".join(sorted(self.declarations))
             raise ParamError(f"unknown parameter {name!r}; known: {known}") from None
 
-    def set(self, name: str, value: Any) -> Any:
-        """Validate and store `value` (declared unit); returns the stored value."""
+    def checked(self, name: str, value: Any) -> Any:
+        """The value `set` would store (text is parsed for numbers and flags); stores nothing."""
         decl = self.declaration(name)
         if isinstance(value, str) and decl.kind not in ("choice", "text"):
-            stored = decl.parse(value)
-        else:
-            stored = decl.validate(value)
+            return decl.parse(value)
+        return decl.validate(value)
+
+    def set(self, name: str, value: Any) -> Any:
+        """Validate and store `value` (declared unit); returns the stored value."""
+        stored = self.checked(name, value)
         self.values[name] = stored
         return stored
 

@@ -29,6 +29,7 @@ from cdm_console.sim.lims_metrics import lims_metrics, mae_between
 from cdm_console.sim.lims_plant import LimsPlant, PlantConfig, PlantState
 from cdm_console.sim.lims_view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
+from cdm_console.sim.param_changes import ParamChanges
 from cdm_console.sim.recorder import Recorder
 from cdm_console.sim.simulation import Health, PlotSpec, Snapshot
 
@@ -86,15 +87,14 @@ class LimsSimulation:
         self.duration_s = duration_s
         self.control_dt = 1.0 / description.joint_loop_hz
         self.view = LimsView(description)
-        self._pending: list[tuple[str, Any]] = []
-        self._changes: list[tuple[float, str, Any]] = []
+        self.changes = ParamChanges(params)
         self.reset()
 
     # -- Simulation protocol -------------------------------------------------------------------
 
     def reset(self) -> None:
         """Back to t = 0, at static equilibrium on theta_d(0), with the current parameters."""
-        self._apply_pending(record=False)
+        self.changes.restart()
         p, d = self.params, self.description
         self.t = 0.0
         self.health = Health()
@@ -114,14 +114,13 @@ class LimsSimulation:
         self.pc_motor_encoder = DifferencingEncoder(counts_step(p["motor_encoder_counts"]), self.control_dt)
         self.delay_line: deque[DriveCommand] = deque()
         self.recorder = Recorder(COLUMNS, capacity=max(1024, int(self.duration_s / self.control_dt) + 8))
-        self._changes = []
         self._last_output: Any = None
 
     def step(self) -> None:
         """One control tick; a diverged run does nothing more."""
         if not self.health.ok:
             return
-        self._apply_pending(record=True)
+        self._follow(self.changes.apply(self.t))
         p, kn, plant = self.params, self.knowledge, self.plant
         t = self.t
         reference = self.trajectory(t)
@@ -160,10 +159,7 @@ class LimsSimulation:
 
     def set_param(self, name: str, value: Any) -> Any:
         """Validate now, apply at the next tick; returns the validated value."""
-        probe = ParamSet({name: self.params.declaration(name)}, {})
-        stored = probe.set(name, value)
-        self._pending.append((name, stored))
-        return stored
+        return self.changes.request(name, value)
 
     def drag(self, target_world_m: np.ndarray | None) -> None:
         """Console drag handle: pull the tip toward the target (None releases)."""
@@ -183,7 +179,7 @@ class LimsSimulation:
 
     def param_changes(self) -> list[tuple[float, str, Any]]:
         """Live changes applied so far."""
-        return list(self._changes)
+        return self.changes.log()
 
     def metadata(self) -> dict[str, Any]:
         """What this run is, exactly."""
@@ -208,22 +204,17 @@ class LimsSimulation:
 
     # -- internals ------------------------------------------------------------------------------
 
-    def _apply_pending(self, record: bool) -> None:
-        if not self._pending:
+    def _follow(self, applied: list[tuple[str, Any]]) -> None:
+        """Rebuild what the applied changes touch: the load's dynamics, the plant, the trajectory, the controller."""
+        if not applied:
             return
-        pending, self._pending = self._pending, []
         plant_changed = trajectory_changed = controller_changed = load_changed = False
-        for name, value in pending:
-            self.params.values[name] = value
-            if record:
-                self._changes.append((self.t, name, value))
+        for name, _ in applied:
             group = self.params.declarations[name].group
             load_changed |= name == "load_kg"
             trajectory_changed |= group == "trajectory"
             plant_changed |= group in ("plant truth", "non-idealities", "disturbance", "load")
             controller_changed |= group in ("joint loop", "cable loop", "differentiator", "adaptation")
-        if not hasattr(self, "plant"):
-            return
         if load_changed:
             self.dynamics = ElbowDynamics(build_model(self.description, self.params["load_kg"]))
             self.plant.dynamics = self.view.dynamics = self.dynamics

@@ -41,7 +41,7 @@ def test_tau_m_from_the_panel_is_the_bound_of_the_next_tick(lims: ConsoleApp) ->
     lims.runtime.step_once()
     assert sim.record()["command.tau_m"][-1] == 13.8
     lims.tune.widgets.handles["tau_m"].value = 4.0
-    wait_until(lambda: sim._pending)
+    wait_until(lambda: sim.changes.waiting())
     lims.runtime.step_once()
     assert sim.record()["command.tau_m"][-1] == 4.0
     wait_until(lambda: "[-4.00, +4.00]" in lims.header._gauges.content)
@@ -78,14 +78,15 @@ def test_experiment_5_preset_places_the_stick(lims: ConsoleApp) -> None:
     button.value = True
     wait_until(lambda: lims.runtime.frame is not None and lims.runtime.frame.obstacles)
     assert lims.runtime.frame.obstacles[0].break_force_n == 3.0
-    wait_until(lambda: lims.scene is not None and "stick" in lims.scene._obstacles._labels)
-    assert lims.scene._obstacles._labels["stick"].text.endswith("/3 N")
+    # the render thread adds the label, then writes its text: wait for both
+    wait_until(lambda: lims.scene is not None and "stick" in lims.scene._obstacles._labels
+               and lims.scene._obstacles._labels["stick"].text.endswith("/3 N"))
 
 
 def test_a_diverging_run_is_paused_with_the_reason_and_the_server_lives(lims: ConsoleApp) -> None:
     assert lims.tune.widgets is not None
     lims.tune.widgets.handles["K2"].value = 0.0
-    wait_until(lambda: lims.runtime.sim is not None and lims.runtime.sim._pending)
+    wait_until(lambda: lims.runtime.sim is not None and lims.runtime.sim.changes.waiting())
     lims.runtime.resume()
     wait_until(lambda: lims.runtime.status().fault, timeout_s=30)
     assert lims.runtime.status().paused and "diverged" in lims.runtime.status().fault

@@ -27,6 +27,7 @@ from cdm_console.model.cdsm.urdf import JOINT_NAMES
 from cdm_console.params import ParamSet
 from cdm_console.sim.cdsm.metrics import charging_metrics, gain_conditions
 from cdm_console.sim.cdsm.plant import CdsmPlant
+from cdm_console.sim.param_changes import ParamChanges
 from cdm_console.sim.recorder import Recorder
 from cdm_console.sim.simulation import CableView, GaugeView, Health, PathView, PlotSpec, Snapshot
 
@@ -67,12 +68,12 @@ class CdsmSimulation:
         self.controller_name = controller
         self.params = ParamSet.of(declared(self.desc, controller), overrides)
         self.control_dt = self.desc.control_period_s
-        self._pending: list[tuple[str, Any]] = []
-        self._changes: list[tuple[float, str, Any]] = []
+        self.changes = ParamChanges(self.params)
         self.reset()
 
     def reset(self) -> None:
         """Back to t = 0 with the current parameters: new plant, controllers and recording."""
+        self.changes.restart()
         p, desc = self.params, self.desc
         self.t = 0.0
         self.health = Health()
@@ -147,7 +148,7 @@ class CdsmSimulation:
         """One control tick; stops (health.ok = False) if the plant diverges."""
         if not self.health.ok:
             return
-        self._apply_pending()
+        self._follow(self.changes.apply(self.t))
         dt = self.control_dt
         q_m = self._read_joints()
         qd_m = (q_m - self._q_prev) / dt
@@ -200,23 +201,18 @@ class CdsmSimulation:
 
     def set_param(self, name: str, value: Any) -> Any:
         """Validate now, apply at the next tick (parameters marked live=False take effect on reset)."""
-        decl = self.params.declaration(name)
-        stored = decl.parse(value) if isinstance(value, str) and decl.kind != "choice" else decl.validate(value)
-        self._pending.append((name, stored))
-        return stored
+        return self.changes.request(name, value)
 
-    def _apply_pending(self) -> None:
-        for name, value in self._pending:
-            self.params.set(name, value)
-            self._changes.append((self.t, name, value))
+    def _follow(self, applied: list[tuple[str, Any]]) -> None:
+        """Hand applied gains to the controllers that use them (the rest apply at the next reset)."""
+        for name, value in applied:
             if name in self.high.gains:
                 self.high.gains[name] = value
             if name in self.low.gains:
                 self.low.gains[name] = value
-        self._pending.clear()
 
     def param_changes(self) -> list[tuple[float, str, Any]]:
-        return list(self._changes)
+        return self.changes.log()
 
     def snapshot(self) -> Snapshot:
         """The arm, its six routed cables coloured by input tension, the reference pose as a ghost."""

@@ -22,6 +22,7 @@ from cdm_console.model.zylon.cable import CablePairs, draw_cables
 from cdm_console.model.zylon.description import CableParams, ZylonDescription
 from cdm_console.model.zylon.urdf import joint_names
 from cdm_console.params import ParamSet
+from cdm_console.sim.param_changes import ParamChanges
 from cdm_console.sim.recorder import Recorder
 from cdm_console.sim.simulation import GaugeView, Health, PlotSpec, Snapshot
 from cdm_console.sim.zylon.integrator import ClosedLoopIntegrator, PlantState
@@ -44,6 +45,7 @@ class ZylonSimulation:
     def __init__(self, desc: ZylonDescription, params: ParamSet, calibration: str = "none") -> None:
         self.desc = desc
         self.params = params
+        self.changes = ParamChanges(params)
         self.calibration = calibration
         self.arm = RigidArm(desc.arm)
         self.n = desc.arm.n
@@ -107,8 +109,7 @@ class ZylonSimulation:
     def reset(self) -> None:
         """Back to t = 0: the initial configuration at its static equilibrium, V = 0."""
         self.health = Health()
-        self._pending: list[tuple[str, Any]] = []
-        self._changes: list[tuple[float, str, Any]] = []
+        self.changes.restart()
         self._drag_target: np.ndarray | None = None
         self._all_satisfy_46 = True
         self._configure()
@@ -141,10 +142,7 @@ class ZylonSimulation:
         """Advance one tick (10 ms)."""
         if not self.health.ok:
             return
-        if self._pending:
-            for name, value in self._pending:
-                self._changes.append((self.t, name, value))
-            self._pending.clear()
+        if self.changes.apply(self.t):
             self._configure()
         self._update_target()
         self._apply_drag()
@@ -198,9 +196,7 @@ class ZylonSimulation:
 
     def set_param(self, name: str, value: Any) -> Any:
         """Validate and queue a change; it applies at the next tick."""
-        stored = self.params.set(name, value)
-        self._pending.append((name, stored))
-        return stored
+        return self.changes.request(name, value)
 
     def drag(self, target_world_m: np.ndarray | None) -> None:
         """Pull the tip toward `target_world_m` through the drag spring (None releases it)."""
@@ -212,7 +208,7 @@ class ZylonSimulation:
 
     def param_changes(self) -> list[tuple[float, str, Any]]:
         """Every applied parameter change as (sim time, name, value)."""
-        return list(self._changes)
+        return self.changes.log()
 
     def metadata(self) -> dict[str, Any]:
         """Robot, controller, experiment, calibration, seeds, the true cables and the gain checks."""
