@@ -242,3 +242,10 @@ def parse_assignments(assignments: Iterable[str]) -> dict[str, str]:
             raise ParamError(f"--set expects NAME=VALUE, got {item!r}")
         result[name.strip()] = value.strip()
     return result
+
+
+def require_choice(what: str, name: str, available: Iterable[str]) -> None:
+    """Raise ValueError("unknown <what> <name>; available: ...") unless `name` is one of `available`."""
+    options = tuple(available)
+    if name not in options:
+        raise ValueError(f"unknown {what} {name!r}; available: {', '.join(options)}")

@@ -21,6 +21,7 @@ import numpy as np
 
 from cdm_console.console.history import SignalHistory
 from cdm_console.console.results import RunResult, score
+from cdm_console.params import require_choice
 from cdm_console.registry import RobotKit, get_kit
 from cdm_console.sim.simulation import Simulation, Snapshot
 
@@ -129,10 +130,8 @@ class Runtime:
         kit = self._kit_loader(robot)
         experiment = experiment or kit.default_experiment
         controller = controller or kit.default_controller
-        if experiment not in kit.experiments:
-            raise ValueError(f"unknown experiment {experiment!r}; available: {', '.join(kit.experiments)}")
-        if controller not in kit.controllers:
-            raise ValueError(f"unknown controller {controller!r}; available: {', '.join(kit.controllers)}")
+        require_choice("experiment", experiment, kit.experiments)
+        require_choice("controller", controller, kit.controllers)
         merged = {**(variant or {}), **(overrides or {})}
         sim = kit.build(experiment, controller, overrides=merged, calibration=self.calibrations.get(robot, "none"))
         _warm_up(sim)

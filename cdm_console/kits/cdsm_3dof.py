@@ -6,7 +6,7 @@ from typing import Any
 
 from cdm_console.control.cdsm.params import CONTROLLERS, declared
 from cdm_console.model.cdsm.description import CdsmDescription, load_description
-from cdm_console.params import Param
+from cdm_console.params import Param, require_choice
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
 
 EXPERIMENTS = ("charging",)
@@ -27,10 +27,8 @@ class CdsmKit:
         return load_description()
 
     def _check(self, experiment: str, controller: str) -> None:
-        if experiment not in EXPERIMENTS:
-            raise ValueError(f"unknown experiment {experiment!r}; available: {', '.join(EXPERIMENTS)}")
-        if controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller {controller!r}; available: {', '.join(CONTROLLERS)}")
+        require_choice("experiment", experiment, EXPERIMENTS)
+        require_choice("controller", controller, CONTROLLERS)
 
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Gains (defaults: Tables 3, 4 and the pole-placement PID), tension bounds, path and plant knobs."""

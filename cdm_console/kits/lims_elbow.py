@@ -14,7 +14,7 @@ from cdm_console.control.trajectories import TRAJECTORY_PARAMS
 from cdm_console.model.lims.cables import ideal_fkin
 from cdm_console.model.lims.description import LimsDescription, load_lims_description
 from cdm_console.model.robot_file import RobotFileError
-from cdm_console.params import Param, ParamError, ParamSet
+from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.lims_params import RIG_PARAMS
 from cdm_console.sim.lims_simulation import LimsSimulation, true_fkin
@@ -67,15 +67,12 @@ class LimsKit:
 
     def experiment(self, name: str) -> dict[str, Any]:
         """The experiment's entry in robot.yaml, or a ValueError listing the known ones."""
-        try:
-            return self.description.experiments[name]
-        except KeyError:
-            raise ValueError(f"unknown experiment {name!r}; available: {', '.join(self.experiments)}") from None
+        require_choice("experiment", name, self.experiments)
+        return self.description.experiments[name]
 
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
-        if controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller {controller!r}; available: {', '.join(CONTROLLERS)}")
+        require_choice("controller", controller, CONTROLLERS)
         declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
         entry = self.experiment(experiment)
         preset = self.description.controller_presets.get(controller, {}).get("values", {})

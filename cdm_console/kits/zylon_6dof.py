@@ -6,7 +6,7 @@ from functools import cached_property
 from typing import Any
 
 from cdm_console.model.zylon.description import ZylonDescription, load_description
-from cdm_console.params import Param, ParamSet
+from cdm_console.params import Param, ParamSet, require_choice
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
 
@@ -35,10 +35,8 @@ class ZylonKit:
         return "6-DOF Zylon-cable hyper-redundant arm (paper 003)"
 
     def _check(self, experiment: str, controller: str) -> None:
-        if experiment not in EXPERIMENTS:
-            raise ValueError(f"unknown experiment {experiment!r}; available: {', '.join(EXPERIMENTS)}")
-        if controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller {controller!r}; available: {', '.join(CONTROLLERS)}")
+        require_choice("experiment", experiment, EXPERIMENTS)
+        require_choice("controller", controller, CONTROLLERS)
 
     def experiment(self, name: str) -> dict[str, Any]:
         """The experiment's entry, in the shape the tables expect (title and controllers)."""

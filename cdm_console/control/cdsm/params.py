@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from cdm_console.model.cdsm.description import CdsmDescription
-from cdm_console.params import Param
+from cdm_console.params import Param, require_choice
 
 CONTROLLERS = ("theorem1", "theorem2", "pid")
 
@@ -110,7 +110,6 @@ def run_params(desc: CdsmDescription) -> list[Param]:
 
 def declared(desc: CdsmDescription, controller: str) -> list[Param]:
     """Every parameter of a charging run with `controller`."""
-    if controller not in CONTROLLERS:
-        raise ValueError(f"unknown controller {controller!r}; available: {', '.join(CONTROLLERS)}")
+    require_choice("controller", controller, CONTROLLERS)
     preset = desc.presets[controller]["values"]
     return [*high_level_params(controller, preset), *low_level_params(preset), *run_params(desc)]
