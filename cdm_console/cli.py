@@ -10,14 +10,14 @@ import argparse
 import importlib
 import json
 import sys
-import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import get_kit, robot_names
+from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
 PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
@@ -132,19 +132,6 @@ def _kit(args: argparse.Namespace) -> Any:
     if not hasattr(kit, "with_robot_file"):
         raise ValueError(f"--robot-file is not supported for {args.robot}")
     return kit.with_robot_file(args.robot_file)
-
-
-def run_to_end(sim: Any, on_tick: Callable[[], None] | None = None) -> float:
-    """Step `sim` to its duration (or until it diverges); returns the wall time taken."""
-    ticks = round(sim.duration_s / sim.control_dt) - round(sim.t / sim.control_dt)
-    start = time.perf_counter()
-    for _ in range(ticks):
-        sim.step()
-        if on_tick is not None:
-            on_tick()
-        if not sim.health.ok:
-            break
-    return time.perf_counter() - start
 
 
 def _fmt(value: Any) -> str:

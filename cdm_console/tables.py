@@ -8,6 +8,7 @@ from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 from cdm_console.registry import get_kit
+from cdm_console.sim.runner import run_to_end
 
 
 def _entry(kit: Any, experiment: str) -> dict[str, Any]:
@@ -27,8 +28,6 @@ def table_jobs(kit: Any) -> list[tuple[str, str, dict[str, Any]]]:
 
 def run_job(robot: str, experiment: str, controller: str, variant: dict[str, Any], calibration: str) -> dict[str, Any]:
     """Run one table cell headless and return its metrics."""
-    from cdm_console.cli import run_to_end
-
     kit = get_kit(robot)
     sim = kit.build(experiment, controller, overrides=variant, calibration=calibration)
     run_to_end(sim)

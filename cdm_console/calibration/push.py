@@ -20,7 +20,7 @@ import numpy as np
 
 from cdm_console.calibration.fkin_fit import CalibrationError
 from cdm_console.params import ParamSet
-from cdm_console.sim.lims_simulation import LimsSimulation
+from cdm_console.sim.lims.simulation import LimsSimulation
 
 SETTLE_S = 0.3
 """Time the controller holds theta_d = 0 before the hand touches the link."""

@@ -15,7 +15,7 @@ from cdm_console.control.lims.knowledge import ElbowKnowledge, Kinematics
 from cdm_console.control.lims.proposed import ProposedController
 from cdm_console.kits.lims_elbow import KIT, LimsKit
 from cdm_console.params import ParamError, ParamSet
-from cdm_console.sim.lims_simulation import LimsSimulation
+from cdm_console.sim.lims.simulation import LimsSimulation
 
 #: Experiment and controller whose declarations (rig, trajectory, drive gains) the runs start from.
 BASE_EXPERIMENT = "exp1"

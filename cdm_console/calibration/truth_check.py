@@ -15,7 +15,7 @@ from cdm_console.control.lims.knowledge import Kinematics
 from cdm_console.model.lims.cables import ideal_fkin
 from cdm_console.model.lims.description import LimsDescription
 from cdm_console.params import ParamSet
-from cdm_console.sim.lims_simulation import true_fkin
+from cdm_console.sim.lims.simulation import true_fkin
 
 LABEL = "simulation truth: max over the calibrated range of rho |f - f_true| (cable length)"
 

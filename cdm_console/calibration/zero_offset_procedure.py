@@ -26,7 +26,7 @@ from cdm_console.calibration.table import CalibratedKinematics
 from cdm_console.calibration.truth_check import truth_report
 from cdm_console.model.lims.cables import ideal_fkin
 from cdm_console.params import ParamSet
-from cdm_console.sim.lims_simulation import LimsSimulation
+from cdm_console.sim.lims.simulation import LimsSimulation
 
 
 class PrepareHold(Step):

@@ -16,8 +16,8 @@ from cdm_console.model.lims.description import LimsDescription, load_lims_descri
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.registry import ROBOTS_DIR
-from cdm_console.sim.lims_params import RIG_PARAMS
-from cdm_console.sim.lims_simulation import LimsSimulation, true_fkin
+from cdm_console.sim.lims.params import RIG_PARAMS
+from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
 CONTROLLERS = {
     "proposed": (proposed.ProposedController, proposed.PARAMS),

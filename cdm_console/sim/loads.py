@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cdm_console.sim import lims_kernel as kernel
+from cdm_console.sim.lims import kernel
 
 
 @dataclass

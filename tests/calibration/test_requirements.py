@@ -11,9 +11,9 @@ from cdm_console.calibration.fkin_procedure import FkinCalibration
 from cdm_console.calibration.rig import Rig
 from cdm_console.calibration.runner import run_to_end
 from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
-from cdm_console.cli import run_to_end as run_experiment
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.sessions.store import ROOT_ENV
+from cdm_console.sim.runner import run_to_end as run_experiment
 
 from .conftest import cli_json
 

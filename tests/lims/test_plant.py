@@ -9,7 +9,7 @@ import pytest
 from cdm_console.model.lims.cables import FkinModel, HookeCables
 from cdm_console.model.lims.drive import HOLD
 from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
-from cdm_console.sim.lims_plant import LimsPlant, PlantConfig, PlantState
+from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 
 from .conftest import run
 

@@ -7,7 +7,7 @@ classic RK4 at the plant rate (a whole number of plant steps per drive period):
     J(th) th'' + B0 th' + h(th, th') = -(dl/dth)(F1 - F2) + tau_ext - tau_coulomb
     J_rho q''                        = u - rho (F1 - F2) - u_coulomb
 
-The loop itself runs compiled (`lims_kernel`); this class owns the truth and packs it.
+The loop itself runs compiled (`sim.lims.kernel`); this class owns the truth and packs it.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import numpy as np
 from cdm_console.model.lims.cables import FkinModel, HookeCables
 from cdm_console.model.lims.drive import DriveCommand, pack
 from cdm_console.model.lims.dynamics import ElbowDynamics
-from cdm_console.sim import lims_kernel as kernel
+from cdm_console.sim.lims import kernel
 from cdm_console.sim.loads import HandSpring, Stick
 
 NO_STICK = np.zeros(kernel.STICK_SIZE)

@@ -13,7 +13,7 @@ from cdm_console.model.lims.dynamics import FOREARM_JOINT, ElbowDynamics
 from cdm_console.sim.simulation import CableView, GaugeView, ObstacleView, PlotSpec, Snapshot
 
 if TYPE_CHECKING:
-    from cdm_console.sim.lims_simulation import LimsSimulation
+    from cdm_console.sim.lims.simulation import LimsSimulation
 
 #: Cable routing points (x, z in metres): on the base (drum side, fixed pulley) and on the forearm.
 DRUM_Z = -0.26

@@ -2,7 +2,7 @@
 
 One call advances one control period (10 drive periods). The rigid-body terms come from the
 Pinocchio-identified series of `trig_series` (J, g, c with h = g + c dtheta^2, tip position);
-the cable, motor, friction, hand and stick laws are those documented in `lims_plant`.
+the cable, motor, friction, hand and stick laws are those documented in `sim.lims.plant`.
 
 Packed arrays (indices are named by the constants below):
     plant   physical constants and switches          stick  stop state (in/out)

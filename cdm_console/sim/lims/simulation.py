@@ -24,10 +24,10 @@ from cdm_console.model.lims.drive import DriveCommand
 from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
 from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, encoder_step, quantise
 from cdm_console.params import ParamSet
-from cdm_console.sim import lims_kernel as kernel
-from cdm_console.sim.lims_metrics import lims_metrics, mae_between
-from cdm_console.sim.lims_plant import LimsPlant, PlantConfig, PlantState
-from cdm_console.sim.lims_view import LimsView
+from cdm_console.sim.lims import kernel
+from cdm_console.sim.lims.metrics import lims_metrics, mae_between
+from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
+from cdm_console.sim.lims.view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
 from cdm_console.sim.param_changes import ParamChanges
 from cdm_console.sim.recorder import Recorder

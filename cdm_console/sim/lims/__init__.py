@@ -1,0 +1,1 @@
+"""How time passes for the LIMS elbow: the plant (link + cables + drive), its compiled kernel and the run."""

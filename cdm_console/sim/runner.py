@@ -1,0 +1,20 @@
+"""Running a simulation headless to its end: the loop every command-line run, table and study shares."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any
+
+
+def run_to_end(sim: Any, on_tick: Callable[[], None] | None = None) -> float:
+    """Step `sim` to its duration (or until it diverges); returns the wall time taken."""
+    ticks = round(sim.duration_s / sim.control_dt) - round(sim.t / sim.control_dt)
+    start = time.perf_counter()
+    for _ in range(ticks):
+        sim.step()
+        if on_tick is not None:
+            on_tick()
+        if not sim.health.ok:
+            break
+    return time.perf_counter() - start
