@@ -89,6 +89,7 @@ class ConsoleApp:
         self.scene: RobotScene | None = None
         self._scene_robot = ""
         self._layout = -1
+        self._epoch = -1
         self._drawn: tuple[int, object] = (-1, None)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -199,7 +200,6 @@ class ConsoleApp:
             if runtime.frame is not None:
                 frame_camera(self.server, runtime.frame)
         self.tune.rebuild()
-        self.charts.rebuild(runtime.sim.plot_specs())
         self.presets.rebuild()
         self.run_panel.refresh_choices(kit)
 
@@ -231,6 +231,12 @@ class ConsoleApp:
             self._rebuild()
             self._layout = layout
         with runtime.lock:
+            if runtime.layout != self._layout:
+                return  # another run was built meanwhile: rebuild for it next frame
+            if runtime.epoch != self._epoch:
+                assert runtime.sim is not None
+                self.charts.rebuild(runtime.sim.plot_specs(), runtime.history)
+                self._epoch = runtime.epoch
             state = (runtime.version, runtime.drag_target)
             dirty = state[0] != self._drawn[0] or state[1] is not self._drawn[1]
             frame = runtime.frame

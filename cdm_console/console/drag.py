@@ -41,20 +41,22 @@ class DragHandle:
     def draw(self, tip_world_m: np.ndarray | None, target_world_m: np.ndarray | None,
              force_world_n: np.ndarray | None) -> None:
         """Put the sphere on the tip; show the spring and its force while the tip is pulled."""
-        self.sphere.visible = tip_world_m is not None
         if tip_world_m is None:
+            self.sphere.visible = False
             return
         self.sphere.position = tip_world_m
-        pulled = target_world_m is not None
-        for node in (self._target, self._spring, self._label):
-            node.visible = pulled
+        self.sphere.visible = True
         if target_world_m is None:
+            for node in (self._target, self._spring, self._label):
+                node.visible = False
             return
         self._target.position = target_world_m
         self._spring.points = np.array([[tip_world_m, target_world_m]], dtype=np.float32)
         self._label.position = target_world_m
         magnitude = 0.0 if force_world_n is None else float(np.linalg.norm(force_world_n))
         self._label.text = f"pull {magnitude:.1f} N"
+        for node in (self._target, self._spring, self._label):
+            node.visible = True  # shown only once filled and placed
 
     def remove(self) -> None:
         """Remove the handle's nodes."""

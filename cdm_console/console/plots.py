@@ -32,16 +32,19 @@ def series_for(spec: PlotSpec) -> tuple[uplot.Series, ...]:
 class PlotPanel:
     """The live charts of one run, placed in the GUI container active at creation."""
 
-    def __init__(self, gui: viser.GuiApi, specs: tuple[PlotSpec, ...], *, max_points: int = 500) -> None:
+    def __init__(self, gui: viser.GuiApi, specs: tuple[PlotSpec, ...], history: SignalHistory, window_s: float,
+                 *, max_points: int = 500) -> None:
+        """Charts created with the history's current window in them (never an empty chart filled later)."""
         self.specs = specs
         self._max_points = max_points
         self.handles: list[viser.GuiUplotHandle] = []
         self.updates = 0
-        for spec in specs:
-            empty = tuple(np.zeros(1) for _ in range(len(spec.signals) + 1))
+        for spec, columns in zip(specs, self.collect(history, window_s), strict=True):
+            if not columns[0].size:
+                columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 1))
             self.handles.append(
                 gui.add_uplot(
-                    empty,
+                    columns,
                     series_for(spec),
                     title=f"{spec.title} [{spec.unit}]" if spec.unit else spec.title,
                     scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True)},

@@ -22,11 +22,9 @@ class TipLoad:
 
     def draw(self, tip_world_m: np.ndarray | None, mass_kg: float) -> None:
         """Hang `mass_kg` at the tip (hidden when there is none)."""
-        shown = tip_world_m is not None and mass_kg > 0.0
-        self._ball.visible = self._label.visible = shown
-        if not shown:
+        if tip_world_m is None or mass_kg <= 0.0:
+            self._ball.visible = self._label.visible = False
             return
-        assert tip_world_m is not None
         radius = (3.0 * mass_kg / (4.0 * np.pi * 7800.0)) ** (1.0 / 3.0)
         if mass_kg != self._mass:
             self._ball.scale = radius / 0.02
@@ -35,6 +33,7 @@ class TipLoad:
         centre = np.asarray(tip_world_m) + np.array([0.0, 0.0, -radius])
         self._ball.position = centre
         self._label.position = centre + np.array([radius, 0.0, 0.0])
+        self._ball.visible = self._label.visible = True  # shown only once filled and placed
 
     def remove(self) -> None:
         """Remove the load's nodes."""
@@ -53,8 +52,8 @@ class Obstacles:
     def draw(self, obstacles: tuple[ObstacleView, ...]) -> None:
         """Show these obstacles; hide ones no longer present."""
         present = {o.name for o in obstacles}
-        for name in self._lines:
-            self._lines[name].visible = self._labels[name].visible = name in present
+        for name in self._lines.keys() - present:
+            self._lines[name].visible = self._labels[name].visible = False
         for o in obstacles:
             points = np.asarray(o.points_world_m, dtype=np.float32).reshape(1, 2, 3)
             if o.name not in self._lines:
@@ -67,6 +66,7 @@ class Obstacles:
             line.colors = np.broadcast_to(np.asarray(BROKEN_RGB if o.broken else STICK_RGB, np.uint8), points.shape)
             label.position = points[0, 1]
             label.text = f"{o.name} BROKEN" if o.broken else f"{o.name} {o.force_n:.1f}/{o.break_force_n:g} N"
+            line.visible = label.visible = True  # shown only once filled and placed
 
     def remove(self) -> None:
         """Remove every obstacle node."""

@@ -70,6 +70,7 @@ class Runtime:
         pace_period_s: float = 0.004,
         batch_budget_s: float = 0.008,
         hand_time_constant_s: float = 0.05,
+        max_pull_m: float = 1.0,
     ) -> None:
         self.lock = threading.RLock()
         self._kit_loader = kit_loader
@@ -78,6 +79,7 @@ class Runtime:
         self._pace_period_s = pace_period_s
         self._batch_budget_s = batch_budget_s
         self._hand_time_constant_s = hand_time_constant_s
+        self._max_pull_m = max_pull_m
         self.kit: RobotKit | None = None
         self.sim: Simulation | None = None
         self.spec: RunSpec | None = None
@@ -88,6 +90,8 @@ class Runtime:
         """Bumped whenever anything drawn changes (a new frame, pause, fault): the render dirty flag."""
         self.layout = 0
         """Bumped whenever a new run is built: panels that depend on its parameters rebuild."""
+        self.epoch = 0
+        """Bumped whenever sim time starts again (a new run, a reset, a loop): the plots start new charts."""
         self.paused = False
         self.finished = False
         self.fault = ""
@@ -232,6 +236,9 @@ class Runtime:
 
     def _measure_rate(self, now: float, t: float) -> None:
         wall_mark, sim_mark = self._rate_mark
+        if t < sim_mark:  # the run started over inside this batch (loop at end): measure from its start
+            self._rate_mark = (now, t)
+            return
         if now - wall_mark >= 0.5:
             self._achieved_speed = (t - sim_mark) / (now - wall_mark)
             self._rate_mark = (now, t)
@@ -388,6 +395,7 @@ class Runtime:
         self._anchor = None
         self._last_sample = (-math.inf, -math.inf)
         self._pending_change = None
+        self.epoch += 1
         self.version += 1
 
     def set_speed(self, speed: float | None) -> None:
@@ -410,10 +418,30 @@ class Runtime:
 
     def request_drag(self, target_world_m: np.ndarray | None) -> None:
         """Pull the tip toward a point (None releases); applied at the next tick. Lock-free on purpose:
-        it is called from the websocket event loop, which must never wait for a batch of ticks."""
-        self._drag_pending = (None if target_world_m is None else np.asarray(target_world_m, dtype=float),)
+        it is called from the websocket event loop, which must never wait for a batch of ticks.
+
+        The point comes from a client: one that is not three finite numbers is ignored, and one
+        farther than `max_pull_m` from the tip is held on that sphere (a pointer off the screen
+        must not fling the plant).
+        """
         if target_world_m is None:
+            self._drag_pending = (None,)
             self.drag_target = None
+            return
+        try:
+            target = np.asarray(target_world_m, dtype=float)
+        except (TypeError, ValueError):
+            return
+        if target.shape != (3,) or not np.all(np.abs(target) < 1e6):  # NaN, inf and 1e308 fail this
+            return
+        frame = self.frame
+        tip = None if frame is None else frame.tip_world_m
+        if tip is not None:
+            offset = target - np.asarray(tip, dtype=float)
+            distance = float(np.linalg.norm(offset))
+            if distance > self._max_pull_m:
+                target = np.asarray(tip, dtype=float) + offset * (self._max_pull_m / distance)
+        self._drag_pending = (target,)
 
     # ----------------------------------------------------------------- reading
 

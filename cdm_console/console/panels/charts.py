@@ -26,12 +26,19 @@ class ChartsPanel:
                                          quiet_s=quiet_s, group_folders=False)
         self.plots: PlotPanel | None = None
 
-    def rebuild(self, specs: tuple[PlotSpec, ...]) -> None:
-        """Replace the charts with those of the run now loaded."""
+    def rebuild(self, specs: tuple[PlotSpec, ...], history: SignalHistory) -> None:
+        """Replace the charts with new ones for the run now loaded, starting from `history`.
+
+        Called for every new run and every restart of sim time (reset, loop), not only when the
+        specs change: the browser's chart keeps its x range *relative* to the data it last drew
+        (viser's uPlot component, to keep a user's zoom), so a time axis that jumps back to 0
+        inside one chart can leave that chart showing a stale or blown-up window for good. A new
+        chart starts from the data it is created with. Call with the runtime's lock held.
+        """
         if self.plots is not None:
             self.plots.remove()
         with self._container:
-            self.plots = PlotPanel(self._gui, specs)
+            self.plots = PlotPanel(self._gui, specs, history, float(self._settings["plot_window_s"]))
 
     def collect(self, history: SignalHistory) -> list[tuple[np.ndarray, ...]]:
         """The data every chart will show (call with the runtime's lock held: it copies)."""
