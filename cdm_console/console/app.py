@@ -19,6 +19,7 @@ import viser
 
 from cdm_console.console.calibrate_tab import CalibrateTab
 from cdm_console.console.framing import frame_camera
+from cdm_console.console.guard import guarded
 from cdm_console.console.panels.charts import ChartsPanel
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.panels.presets import PresetsPanel
@@ -73,14 +74,14 @@ class ConsoleApp:
         kit_loader: Callable[[str], RobotKit] = get_kit,
         robots: list[str] | None = None,
         render_hz: float = 40.0,
-        quiet_s: float = 0.2,
+        apply_interval_s: float = 0.05,
         start_paused: bool = False,
     ) -> None:
         self.robot, self.host, self.requested_port = robot, host, port
         self._experiment, self._controller = experiment, controller
         self._robots = robots or robot_names()
         self._render_period_s = 1.0 / render_hz
-        self._quiet_s = quiet_s
+        self._apply_interval_s = apply_interval_s
         self.runtime = Runtime(kit_loader)
         self.runtime.paused = start_paused
         self.settings = console_settings()
@@ -90,6 +91,7 @@ class ConsoleApp:
         self._scene_robot = ""
         self._layout = -1
         self._epoch = -1
+        self._scene_lock = threading.Lock()
         self._drawn: tuple[int, object] = (-1, None)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -156,31 +158,32 @@ class ConsoleApp:
         status_tab = tabs.add_tab("Status", viser.Icon.HEART_RATE_MONITOR)
         with run_tab:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
-                                      quiet_s=self._quiet_s)
-            self.run_panel.show_links.on_update(self._show_links)
+                                      apply_interval_s=self._apply_interval_s)
+            self.run_panel.show_links.on_update(guarded(self._show_links, self.refuse, what="Show links"))
             gui.add_markdown("**Disturb it:** drag the orange ball on the link tip to pull it through a spring; "
                              "the stick obstacle and its break force are in Tune.")
-        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, quiet_s=self._quiet_s)
-        self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report)
+        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, apply_interval_s=self._apply_interval_s)
+        self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report, self.refuse)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)
         plots_window = gui.add_panel()
         self.charts = ChartsPanel(gui, plots_window.add_tab("Live plots", viser.Icon.CHART_LINE), self.settings,
-                                  self.refuse, quiet_s=self._quiet_s)
+                                  self.refuse, apply_interval_s=self._apply_interval_s)
         plots_window.dock_right()
         plots_window.set_width(460)
 
     def _show_links(self, event: viser.GuiEvent) -> None:
-        if self.scene is not None:
-            self.scene.show_links(event.target.value)
+        with self._scene_lock:  # not while the render thread replaces the scene (a robot switch)
+            if self.scene is not None:
+                self.scene.show_links(bool(event.target.value))
 
     def refuse(self, message: str, client: viser.ClientHandle | None) -> None:
         """Show a refused value on the notice line, and as a notification to the tab that typed it."""
         self.report(f"**⚠ {message}**")
         if client is not None:
-            client.add_notification("Value refused", message, color="red", auto_close_seconds=8.0)
+            client.add_notification("Not done", message, color="red", auto_close_seconds=8.0)
 
     def report(self, text: str) -> None:
         """Put a message on the notice line (empty clears it)."""
@@ -192,11 +195,12 @@ class ConsoleApp:
         assert self.server is not None and runtime.kit is not None and runtime.sim is not None
         kit = runtime.kit
         if kit.name != self._scene_robot:
-            if self.scene is not None:
-                self.scene.remove()
-            self.scene = RobotScene(self.server, urdf_path(kit), runtime.request_drag)
-            self._scene_robot = kit.name
-            self.scene.show_links(self.run_panel.show_links.value)
+            with self._scene_lock:
+                if self.scene is not None:
+                    self.scene.remove()
+                self.scene = RobotScene(self.server, urdf_path(kit), runtime.request_drag)
+                self._scene_robot = kit.name
+                self.scene.show_links(self.run_panel.show_links.value)
             if runtime.frame is not None:
                 frame_camera(self.server, runtime.frame)
         self.tune.rebuild()

@@ -30,6 +30,7 @@ from cdm_console.calibration.procedure import ABORTED, ACTIVE, FAILED, FINISHED,
 from cdm_console.calibration.rig import PROCEDURE_SET, Rig
 from cdm_console.calibration.truth_check import truth_curve_mm
 from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
+from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.params import ParamError
@@ -90,7 +91,7 @@ class CalibrateTab:
         self.retry_button.on_click(self._guarded(lambda _: self._act(Procedure.retry)))
         self.abort_button.on_click(self._guarded(lambda _: self._act(Procedure.abort)))
         self.load_input.on_update(self._guarded(lambda _: self._enter_load()))
-        self.saved.on_update(lambda _: self._show_saved())
+        self.saved.on_update(self._guarded(lambda _: self._show_saved()))
         self.live_choice.on_update(self._guarded(lambda _: self._use_in_live_run()))
         self.activate_button.on_click(self._guarded(lambda _: self._manage(self.saved.value)))
         self.rollback_button.on_click(self._guarded(lambda _: self._manage(None)))
@@ -169,13 +170,7 @@ class CalibrateTab:
         self._report(f"Live run rebuilt with calibration **{choice}**")
 
     def _guarded(self, action: Callable[[viser.GuiEvent], object]) -> Callable[[viser.GuiEvent], None]:
-        def run(event: viser.GuiEvent) -> None:
-            try:
-                action(event)
-            except (CalibrationError, ParamError) as error:
-                self._refuse(str(error), event.client)
-
-        return run
+        return guarded(action, self._refuse, what="That calibration action", refusals=(CalibrationError, ParamError))
 
     def _live_overrides(self) -> dict[str, Any]:
         """The live LIMS run's changed truth, non-idealities and drive gains (nothing for another robot)."""

@@ -1,14 +1,17 @@
-"""Widgets generated from `Param` declarations, one per parameter, with commit-on-release semantics.
+"""Widgets generated from `Param` declarations, one per parameter, applied live at a bounded rate.
 
 Nothing here knows which parameters exist: sliders, dropdowns and checkboxes are derived from
-each declaration's kind, range, step, unit and description. A slider (or its typed box) or a text
-field commits only once its value has been still for `quiet_s` — a drag in progress, or a number half typed,
-never reaches the plant — and the server never writes to a widget while the operator is moving it.
+each declaration's kind, range, step, unit and description. A value from a slider (or its typed
+box) or a text field applies at once, unless the same widget applied one less than
+`apply_interval_s` ago: then it waits until that interval has passed, and only the newest waiting
+value applies. So a drag in progress reaches the plant every `apply_interval_s` and its final value
+right after the release, and the server never writes to a widget while the operator is moving it.
 A refused value (out of range) is reported through `on_refused` and the widget snaps back.
 """
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from collections.abc import Callable, Iterable, Mapping
@@ -16,6 +19,7 @@ from typing import Any
 
 import viser
 
+from cdm_console.console.guard import guarded
 from cdm_console.params import Param, ParamError
 
 CLAMP_ECHO_S = 2.0
@@ -56,14 +60,20 @@ class ParamWidgets:
         apply: Apply,
         on_refused: Refused,
         *,
-        quiet_s: float = 0.2,
+        apply_interval_s: float = 0.05,
         group_folders: bool = True,
     ) -> None:
         self._apply = apply
         self._on_refused = on_refused
-        self._quiet_s = quiet_s
-        self._lock = threading.Lock()
-        self._pending: dict[str, tuple[Any, float, viser.ClientHandle | None]] = {}
+        self._interval_s = apply_interval_s
+        self.clock: Callable[[], float] = time.monotonic
+        """Seconds, for the apply interval and the clamp echo (a test may stand it still)."""
+        self._lock = threading.RLock()
+        """Re-entrant: assigning a widget's value runs its callback in the same thread."""
+        self._pending: dict[str, tuple[Any, viser.ClientHandle | None]] = {}
+        """The newest value of each widget still waiting for its interval, and the tab that sent it."""
+        self._applied_at: dict[str, float] = {}
+        """When a value of each widget was last applied (monotonic seconds)."""
         self._refused: dict[str, float] = {}
         """When a value of each parameter was last refused (monotonic seconds)."""
         self.params: dict[str, Param] = {p.name: p for p in params}
@@ -101,26 +111,29 @@ class ParamWidgets:
             handle = gui.add_slider(
                 label, cast(p.low), cast(p.high), cast(_slider_step(p)), cast(value), hint=hint
             )
-        debounced = p.kind in ("int", "float", "text")
+        throttled = p.kind in ("int", "float", "text")
 
         def on_update(event: viser.GuiEvent) -> None:
-            self._received(p.name, event.target.value, event.client, debounced)
+            self._received(p.name, event.target.value, event.client, throttled)
 
-        handle.on_update(on_update)
+        handle.on_update(guarded(on_update, self._on_refused, what=f"Changing {p.name}"))
         return handle
 
-    def _received(self, name: str, value: Any, client: viser.ClientHandle | None, debounced: bool) -> None:
+    def _received(self, name: str, value: Any, client: viser.ClientHandle | None, throttled: bool) -> None:
         with self._lock:
+            if name not in self.handles:
+                return  # a message for widgets removed by a rebuild
             if value == self.values[name]:
                 # The widget is back at the stored value (a snap-back, or dragged there and back).
                 self._pending.pop(name, None)
                 return
             if self._is_blur_clamp(name, value):
-                self._pending.setdefault(name, (self.values[name], time.monotonic(), None))
+                self._pending.setdefault(name, (self.values[name], None))
                 return  # the typed out-of-range value is what the operator meant: it is (or was) refused
-            self._pending[name] = (value, time.monotonic(), client)
-        if not debounced:
-            self.flush(force=True)
+            self._pending[name] = (value, client)
+            due = not throttled or self.clock() - self._applied_at.get(name, -math.inf) >= self._interval_s
+        if due:
+            self._apply_pending(name)
 
     def _is_blur_clamp(self, name: str, value: Any) -> bool:
         """Whether `value` is the slider box clamping an out-of-range typed value to a bound.
@@ -136,7 +149,7 @@ class ParamWidgets:
         if pending is not None and self._out_of_range(name, pending[0]):
             return True
         refused = self._refused.get(name)
-        return refused is not None and time.monotonic() - refused < CLAMP_ECHO_S
+        return refused is not None and self.clock() - refused < CLAMP_ECHO_S
 
     def _out_of_range(self, name: str, value: Any) -> bool:
         try:
@@ -146,14 +159,20 @@ class ParamWidgets:
         return False
 
     def flush(self, *, force: bool = False) -> None:
-        """Commit every change that has been still for the quiet period (all of them if `force`)."""
-        now = time.monotonic()
+        """Apply every waiting value whose widget's interval has passed (all of them if `force`)."""
+        now = self.clock()
         with self._lock:
-            due = {n: v for n, v in self._pending.items() if force or now - v[1] >= self._quiet_s}
-            for name in due:
-                del self._pending[name]
-        for name, (value, _, client) in due.items():
-            self._commit(name, value, client)
+            due = [n for n in self._pending if force or now - self._applied_at.get(n, -math.inf) >= self._interval_s]
+        for name in due:
+            self._apply_pending(name)
+
+    def _apply_pending(self, name: str) -> None:
+        with self._lock:
+            item = self._pending.pop(name, None)
+            if item is None:
+                return
+            self._applied_at[name] = self.clock()
+            self._commit(name, *item)  # under the lock: two values of one widget never apply out of order
 
     def _commit(self, name: str, value: Any, client: viser.ClientHandle | None) -> None:
         if value == self.values[name]:
@@ -162,7 +181,7 @@ class ParamWidgets:
         try:
             stored = self._apply(name, value)
         except ParamError as error:
-            self._refused[name] = time.monotonic()
+            self._refused[name] = self.clock()
             self._on_refused(f"Refused: {error}. Kept {self.values[name]!r}.", client)
             self.show(name, self.values[name])
             return
@@ -175,13 +194,17 @@ class ParamWidgets:
         with self._lock:
             self.values[name] = value
             self._pending.pop(name, None)
-        self.handles[name].value = value
+            handle = self.handles.get(name)
+            if handle is not None:  # None: the widgets were removed (a rebuild) while a refusal was on its way
+                handle.value = value
 
     def remove(self) -> None:
         """Remove every widget (the run was replaced)."""
-        for handle in self.handles.values():
-            handle.remove()
-        for folder in self._folders:
-            folder.remove()
-        self.handles.clear()
-        self._folders.clear()
+        with self._lock:
+            for handle in self.handles.values():
+                handle.remove()
+            for folder in self._folders:
+                folder.remove()
+            self.handles.clear()
+            self._folders.clear()
+            self._pending.clear()

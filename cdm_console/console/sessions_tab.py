@@ -18,6 +18,7 @@ from pathlib import Path
 
 import viser
 
+from cdm_console.console.guard import guarded
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.replay_charts import ReplayCharts
 from cdm_console.console.runtime import Runtime
@@ -100,11 +101,11 @@ class SessionsTab:
                 self.transport = gui.add_button_group("Playback", ("Play", "Pause", "Back to live"))
                 self.speed = gui.add_slider("Speed (×)", SPEED_RANGE[0], SPEED_RANGE[1], 0.1, 1.0)
         self.record.on_click(self._guarded(lambda _: self.toggle_recording()))
-        self.choice.on_update(lambda _: self._show_info())
+        self.choice.on_update(self._guarded(lambda _: self._show_info()))
         self.actions.on_click(self._guarded(lambda event: self._act(event.target.value)))
         self.overlay_choice.on_update(self._guarded(lambda _: self._set_overlay()))
         self.download.on_click(self._guarded(lambda event: self._download(event.target.value, event.client)))
-        self.timeline.on_update(lambda _: self._scrubbed())
+        self.timeline.on_update(self._guarded(lambda _: self._scrubbed()))
         self.transport.on_click(self._guarded(lambda event: self._transport(event.target.value)))
         self.speed.on_update(self._guarded(lambda _: self._set_speed()))
         self.refresh_list()
@@ -113,14 +114,7 @@ class SessionsTab:
 
     def _guarded(self, action: Callable[[viser.GuiEvent], object]) -> Callable[[viser.GuiEvent], None]:
         """A widget callback running `action`; a refusal (bad name, missing session) is shown, never raised."""
-
-        def run(event: viser.GuiEvent) -> None:
-            try:
-                action(event)
-            except (SessionError, ValueError, OSError) as error:
-                self._refuse(str(error), event.client)
-
-        return run
+        return guarded(action, self._refuse, what="That Sessions action", refusals=(SessionError, ValueError, OSError))
 
     def _act(self, button: str) -> None:
         if button == "Load":

@@ -19,7 +19,7 @@ def _wait(condition: Callable[[], object], timeout_s: float = 20.0) -> None:
 
 @pytest.fixture
 def app() -> Iterator[ConsoleApp]:
-    console = ConsoleApp("cdsm_3dof", port=0, quiet_s=0.05, start_paused=True, controller="theorem2").start()
+    console = ConsoleApp("cdsm_3dof", port=0, apply_interval_s=0.05, start_paused=True, controller="theorem2").start()
     yield console
     console.stop()
 

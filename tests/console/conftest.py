@@ -47,6 +47,6 @@ def runtime() -> Iterator[Runtime]:
 def app() -> Iterator[ConsoleApp]:
     """A running console on a free port, started paused so tests decide when time passes."""
     console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum", "pendulum2"],
-                         quiet_s=0.05, start_paused=True).start()
+                         apply_interval_s=0.05, start_paused=True).start()
     yield console
     console.stop()

@@ -49,14 +49,22 @@ def test_tau_m_slider_sets_the_bound_used_on_the_next_tick(app: ConsoleApp) -> N
     assert abs(sim.tau) == pytest.approx(3.0)
 
 
-def test_slider_commits_only_once_at_rest(app: ConsoleApp) -> None:
+def test_a_drag_applies_at_a_bounded_rate_and_its_final_value_on_release(app: ConsoleApp) -> None:
     sim = app.runtime.sim
     assert sim is not None
+    clock = SimpleNamespace(now=1000.0)
+    assert app.tune.widgets is not None
+    app.tune.widgets.clock = lambda: clock.now  # the widgets' clock stands still
     slider = tune_handle(app, "kp")
-    for value in (41.0, 45.0, 60.0):  # a drag in progress
+    slider.value = 41.0  # the drag starts: applies at once
+    assert sim._queued == [("kp", 41.0)]
+    for value in (45.0, 52.0, 60.0):  # the drag goes on within the interval: nothing more applies yet
         slider.value = value
-    wait_until(lambda: sim._queued)
-    assert sim._queued == [("kp", 60.0)]
+    app.tune.flush()
+    assert sim._queued == [("kp", 41.0)]
+    clock.now += 0.06  # the app's interval has passed: the newest value (the release) applies, the others never
+    wait_until(lambda: sim._queued[-1] == ("kp", 60.0))
+    assert sim._queued == [("kp", 41.0), ("kp", 60.0)]
 
 
 def test_out_of_range_typed_value_is_refused_with_the_range(app: ConsoleApp) -> None:

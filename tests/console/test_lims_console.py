@@ -16,7 +16,7 @@ from .conftest import wait_until
 @pytest.fixture
 def lims() -> Iterator[ConsoleApp]:
     """The LIMS console as `serve` opens it (Exp 1, proposed), but paused."""
-    app = ConsoleApp("lims_elbow", port=0, quiet_s=0.05, start_paused=True).start()
+    app = ConsoleApp("lims_elbow", port=0, apply_interval_s=0.05, start_paused=True).start()
     yield app
     app.stop()
 

@@ -19,7 +19,7 @@ from cdm_console.sim.simulation import Snapshot
 @pytest.fixture
 def app(root: Path) -> Iterator[ConsoleApp]:
     """A console on the pendulum, started paused, storing sessions under the test's root."""
-    console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], quiet_s=0.05,
+    console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], apply_interval_s=0.05,
                          start_paused=True).start()
     yield console
     console.stop()

@@ -50,7 +50,7 @@ def test_snapshot_carries_the_target_as_ghost_and_the_condition_gauges() -> None
 
 @pytest.fixture
 def app() -> Iterator[ConsoleApp]:
-    console = ConsoleApp("zylon_6dof", port=0, quiet_s=0.05, start_paused=True).start()
+    console = ConsoleApp("zylon_6dof", port=0, apply_interval_s=0.05, start_paused=True).start()
     yield console
     console.stop()
 

@@ -16,14 +16,14 @@ class ChartsPanel:
     """Window setting on top, one chart per `PlotSpec` of the current run below it."""
 
     def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, settings: ParamSet, on_refused: Refused,
-                 *, quiet_s: float) -> None:
+                 *, apply_interval_s: float) -> None:
         self._gui = gui
         self._container = container
         self._settings = settings
         plot_params = [p for p in settings.declarations.values() if p.group == "plots"]
         with container:
             self.settings = ParamWidgets(gui, plot_params, settings.values, settings.set, on_refused,
-                                         quiet_s=quiet_s, group_folders=False)
+                                         apply_interval_s=apply_interval_s, group_folders=False)
         self.plots: PlotPanel | None = None
 
     def rebuild(self, specs: tuple[PlotSpec, ...], history: SignalHistory) -> None:

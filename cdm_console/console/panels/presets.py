@@ -7,6 +7,7 @@ from typing import Any
 
 import viser
 
+from cdm_console.console.guard import Refused, guarded
 from cdm_console.console.results import RunResult
 from cdm_console.console.runtime import Runtime
 from cdm_console.registry import RobotKit
@@ -59,11 +60,13 @@ def result_markdown(result: RunResult | None) -> str:
 class PresetsPanel:
     """Buttons that load and start one of the paper's runs; the result table below them."""
 
-    def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, runtime: Runtime, report: Reporter) -> None:
+    def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, runtime: Runtime, report: Reporter,
+                 refuse: Refused) -> None:
         self._gui = gui
         self._container = container
         self._runtime = runtime
         self._report = report
+        self._refuse = refuse
         self._buttons: list[viser.GuiButtonHandle] = []
         self._handles: list[viser.GuiMarkdownHandle | viser.GuiButtonHandle] = []
         self._shown: RunResult | None = None
@@ -87,7 +90,8 @@ class PresetsPanel:
                 for variant in kit.variants(experiment) or [{}]:
                     button = self._gui.add_button(f"{experiment} · {variant_text(variant)}",
                                                   hint=f"Run {experiment} with {variant_text(variant)}")
-                    button.on_click(lambda _, e=experiment, v=variant: self.run(e, v))
+                    button.on_click(guarded(lambda _, e=experiment, v=variant: self.run(e, v), refuse=self._refuse,
+                                            what=f"Loading {experiment}"))
                     self._buttons.append(button)
                     self._handles.append(button)
 

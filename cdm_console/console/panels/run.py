@@ -6,10 +6,11 @@ from collections.abc import Callable
 
 import viser
 
+from cdm_console.console.guard import guarded
 from cdm_console.console.param_widgets import ParamWidgets, Refused
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.settings import speed_factor
-from cdm_console.params import ParamSet
+from cdm_console.params import ParamError, ParamSet
 from cdm_console.registry import RobotKit
 
 Reporter = Callable[[str], None]
@@ -19,7 +20,7 @@ class RunPanel:
     """Run controls; switching robot, experiment or controller rebuilds the run without a restart."""
 
     def __init__(self, gui: viser.GuiApi, runtime: Runtime, robots: list[str], settings: ParamSet,
-                 on_refused: Refused, report: Reporter, *, quiet_s: float) -> None:
+                 on_refused: Refused, report: Reporter, *, apply_interval_s: float) -> None:
         self._runtime = runtime
         self._report = report
         spec = runtime.spec
@@ -32,22 +33,28 @@ class RunPanel:
         self.buttons = buttons
         run_params = [p for p in settings.declarations.values() if p.group == "run"]
         self.settings = ParamWidgets(gui, run_params, settings.values, self._set_setting,
-                                     on_refused, quiet_s=quiet_s, group_folders=False)
+                                     on_refused, apply_interval_s=apply_interval_s, group_folders=False)
         self._settings = settings
         self._refreshing = False
         self.loop = gui.add_checkbox("Loop at end", runtime.loop_at_end,
                                      hint="Start the run over when it reaches its duration")
         self.show_links = gui.add_checkbox("Show links", True, hint="Hide the links to see the cables behind them")
-        self.robot.on_update(lambda _: self._switch(robot=self.robot.value))
-        self.experiment.on_update(lambda _: self._switch(experiment=self.experiment.value))
-        self.controller.on_update(lambda _: self._switch(controller=self.controller.value))
-        buttons.on_click(lambda event: self.press(event.target.value))
-        self.loop.on_update(lambda _: setattr(runtime, "loop_at_end", self.loop.value))
+        self.robot.on_update(guarded(lambda _: self._switch(robot=self.robot.value), on_refused,
+                                     what="Switching the robot"))
+        self.experiment.on_update(guarded(lambda _: self._switch(experiment=self.experiment.value), on_refused,
+                                          what="Switching the experiment"))
+        self.controller.on_update(guarded(lambda _: self._switch(controller=self.controller.value), on_refused,
+                                          what="Switching the controller"))
+        buttons.on_click(guarded(lambda event: self.press(event.target.value), on_refused, what="That run button"))
+        self.loop.on_update(guarded(lambda _: setattr(runtime, "loop_at_end", bool(self.loop.value)), on_refused,
+                                    what="Loop at end"))
 
     def press(self, button: str) -> None:
         """Act on one of the run buttons."""
         actions = {"Pause": self._runtime.pause, "Start": self._runtime.resume,
                    "Step": self._runtime.step_once, "Reset": self._runtime.reset}
+        if button not in actions:
+            raise ParamError(f"unknown run button {button!r}; the buttons are {', '.join(actions)}")
         actions[button]()
 
     def _set_setting(self, name: str, value: object) -> object:

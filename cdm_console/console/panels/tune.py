@@ -16,12 +16,12 @@ class TunePanel:
     """The generated parameter widgets of the current run, inside one folder that is rebuilt per run."""
 
     def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, runtime: Runtime, on_refused: Refused,
-                 *, quiet_s: float) -> None:
+                 *, apply_interval_s: float) -> None:
         self._gui = gui
         self._container = container
         self._runtime = runtime
         self._on_refused = on_refused
-        self._quiet_s = quiet_s
+        self._apply_interval_s = apply_interval_s
         with container:
             self._intro = gui.add_markdown("")
         self.widgets: ParamWidgets | None = None
@@ -40,7 +40,7 @@ class TunePanel:
                                "hover a name for its range.")
         with self._container:
             self.widgets = ParamWidgets(self._gui, declarations, values, self._runtime.set_param, self._on_refused,
-                                        quiet_s=self._quiet_s)
+                                        apply_interval_s=self._apply_interval_s)
 
     def flush(self) -> None:
         """Commit slider values that have come to rest."""
