@@ -13,7 +13,7 @@ import sys
 import threading
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import viser
 
@@ -160,8 +160,7 @@ class ConsoleApp:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
                                       apply_interval_s=self._apply_interval_s)
             self.run_panel.show_links.on_update(guarded(self._show_links, self.refuse, what="Show links"))
-            gui.add_markdown("**Disturb it:** drag the orange ball on the link tip to pull it through a spring; "
-                             "the stick obstacle and its break force are in Tune.")
+            self._disturb = gui.add_markdown("")
         self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, apply_interval_s=self._apply_interval_s)
         self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report, self.refuse)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
@@ -206,6 +205,9 @@ class ConsoleApp:
         self.tune.rebuild()
         self.presets.rebuild()
         self.run_panel.refresh_choices(kit)
+        if self.calibrate is not None:
+            self.calibrate.follow(kit.name)
+        self._disturb.content = disturb_hint(runtime.sim.params.declarations)
 
     # ----------------------------------------------------------------- loop
 
@@ -263,6 +265,12 @@ class ConsoleApp:
             self.presets.refresh()
             if status.fault and "Stopped" not in self.header.notice:
                 self.report(f"**⚠ Stopped:** {status.fault} — press Reset.")
+
+
+def disturb_hint(declared: Mapping[str, object]) -> str:
+    """How to disturb this run: the drag handle always; the stick only where the run declares one."""
+    stick = "; the stick obstacle and its break force are in Tune" if "stick_enabled" in declared else ""
+    return f"**Disturb it:** drag the orange ball on the tip to pull it through a spring{stick}."
 
 
 def serve(

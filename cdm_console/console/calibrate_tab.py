@@ -56,10 +56,13 @@ class CalibrateTab:
         self._shown_key: tuple[Any, ...] = ()
         self._quiet = False
         with container:
+            self.elsewhere_md = gui.add_markdown(f"Calibration is offered for the LIMS elbow (`{KIT.name}`) only: "
+                                                 "choose it in the Run tab to calibrate.", visible=False)
             self.active_md = gui.add_markdown("")
             self.live_choice = gui.add_dropdown("Live run uses", ("none",), hint="The live run's controller "
                                                 "knowledge: ideal, plant truth (oracle), the active or a saved one")
-            with gui.add_folder("Wizard"):
+            self._wizard = gui.add_folder("Wizard")
+            with self._wizard:
                 self.choice = gui.add_dropdown("Procedure", PROCEDURES)
                 self.real_time = gui.add_checkbox("Real-time motions", True,
                                                   hint="Run the slow motion tests and pushes at the rig's pace "
@@ -80,7 +83,8 @@ class CalibrateTab:
                                                                "simulation truth: true − ideal [mm]", dual=False),
                                             title="f_kin against the ideal (cable length)", scales=_scales(),
                                             height=180)
-            with gui.add_folder("Saved calibrations"):
+            self._saved_folder = gui.add_folder("Saved calibrations")
+            with self._saved_folder:
                 self.saved = gui.add_dropdown("Calibration", (NONE,))
                 self.saved_md = gui.add_markdown("")
                 self.activate_button = gui.add_button("Activate")
@@ -115,6 +119,13 @@ class CalibrateTab:
                 self.procedure = ZeroOffsetCalibration(rig, "latest", root=self._root)
             self._report(f"Calibration: {which} started")
             self.refresh()
+
+    def follow(self, robot: str) -> None:
+        """Show the wizard and the saved calibrations for the LIMS elbow only; say so for any other robot."""
+        lims = robot == KIT.name
+        for handle in (self.active_md, self.live_choice, self._wizard, self._saved_folder):
+            handle.visible = lims
+        self.elsewhere_md.visible = not lims
 
     def stop(self) -> None:
         """Stop the worker thread."""

@@ -143,6 +143,8 @@ class Runtime:
         names = [name for plot in sim.plot_specs() for name in plot.signals]
         first = sim.snapshot()
         with self.lock:
+            if self.kit is None or self.kit.name != kit.name:
+                self.result = None  # the last result belongs to the robot it was run on
             self.kit, self.sim, self.spec = kit, sim, spec
             self.history = SignalHistory([*names, *first.signals])
             self._restart_clock()

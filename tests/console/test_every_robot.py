@@ -28,6 +28,11 @@ def test_robot_runs_in_the_console(robot: str) -> None:
         wait_until(lambda: app.scene is not None and app.scene.frames_drawn >= 2)
         assert app.charts.plots.handles[0].data[0].size >= 2
         assert len(app.presets._buttons) == sum(len(kit.variants(e) or [{}]) for e in kit.experiments)
+        # The tabs follow the robot: the LIMS-only wizard and the stick hint only where they apply.
+        assert app.calibrate is not None
+        lims = robot == "lims_elbow"
+        assert app.calibrate._wizard.visible == lims and app.calibrate.elsewhere_md.visible == (not lims)
+        assert ("stick" in app._disturb.content) == ("stick_enabled" in sim.params.declarations)
     finally:
         app.stop()
 

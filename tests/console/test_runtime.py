@@ -235,3 +235,15 @@ def test_a_loaded_run_starts_at_zero_with_nothing_recorded(runtime: Runtime) -> 
     assert runtime.sim is not None
     assert runtime.sim.t == 0.0 and runtime.sim.record() == {} and runtime.sim.param_changes() == []
     assert runtime.status().ticks == 0
+
+
+def test_a_result_belongs_to_the_robot_it_was_run_on(runtime: Runtime) -> None:
+    runtime.loop_at_end = False
+    runtime.set_speed(None)
+    runtime.paused = False
+    runtime.start()
+    wait_until(lambda: runtime.result is not None)
+    runtime.switch(experiment="track")  # same robot: the table stays
+    assert runtime.result is not None
+    runtime.switch(robot="pendulum2")
+    assert runtime.result is None
