@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import json
-import sys
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-from cdm_console.registry import get_kit
-from cdm_console.sim.runner import run_to_end
+from cdm_console.claims.evaluate import print_progress
+from cdm_console.claims.runs import run_metrics
 
 
 def _entry(kit: Any, experiment: str) -> dict[str, Any]:
@@ -26,12 +25,11 @@ def table_jobs(kit: Any) -> list[tuple[str, str, dict[str, Any]]]:
     return jobs
 
 
-def run_job(robot: str, experiment: str, controller: str, variant: dict[str, Any], calibration: str) -> dict[str, Any]:
-    """Run one table cell headless and return its metrics."""
-    kit = get_kit(robot)
-    sim = kit.build(experiment, controller, overrides=variant, calibration=calibration)
-    run_to_end(sim)
-    return {"metrics": sim.metrics(), "health": sim.health.reason or "ok"}
+def run_job(robot: str, experiment: str, controller: str, variant: dict[str, Any], calibration: str,
+            robot_file: Any = None) -> dict[str, Any]:
+    """Run one table cell headless (from `robot_file` where given) and return its metrics."""
+    metrics = run_metrics(robot, experiment, variant, controller, calibration=calibration, robot_file=robot_file)
+    return {"metrics": metrics, "health": metrics.pop("health")}
 
 
 def print_tables(kit: Any, *, calibration: str = "none", as_json: bool = False, workers: int = 2) -> int:
@@ -39,12 +37,11 @@ def print_tables(kit: Any, *, calibration: str = "none", as_json: bool = False, 
     jobs = table_jobs(kit)
     results: list[dict[str, Any]] = []
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(run_job, kit.name, e, c, v, calibration) for e, c, v in jobs]
+        robot_file = getattr(kit, "robot_file", None)
+        futures = [pool.submit(run_job, kit.name, e, c, v, calibration, robot_file) for e, c, v in jobs]
         for done, future in enumerate(futures, start=1):
             results.append(future.result())
-            bar = "#" * (30 * done // len(jobs))
-            print(f"\r[{bar:30s}] {done}/{len(jobs)} runs", end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+            print_progress(done, len(jobs))
     rows = [
         {"experiment": e, "controller": c, "variant": v, **r, "paper": kit.paper_values(e, c, v)}
         for (e, c, v), r in zip(jobs, results, strict=True)

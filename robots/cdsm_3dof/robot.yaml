@@ -139,3 +139,72 @@ controllers:
     source: "assumption: Sec. 6.2.4 says 'well-tuned PID' without gains; pole placement at Table 3's Lambda (see above)"
     values: {Kp_1: 574.77, Kp_2: 238.36, Kp_3: 24.73, Ki_1: 957.95, Ki_2: 397.27, Ki_3: 41.21,
              Kd_1: 114.45, Kd_2: 47.17, Kd_3: 4.45, Lambda1: 1, K_s: 3, K_r: 2}
+
+# The claims ledger of Sec. 6.2 (format: cdm_console/claims/ledger.py; `cdm-console claims --robot
+# cdsm_3dof`). The paper reports this experiment only in figures, so the checks are its qualitative
+# statements; thresholds that read "small" or "well tracked" say their reading in the claim.
+claims:
+  - id: theorem1.tensions_positive
+    claim: "with Theorems 1 and 3 every cable tension stays positive"
+    where: "Sec. 6.2.2, Fig. 11"
+    value: "charging.theorem1.min_tension_n"
+    check: "value > 0"
+  - id: theorem2.tensions_positive
+    claim: "with Theorems 2 and 3 every cable tension stays positive"
+    where: "Sec. 6.2.3, Fig. 16"
+    value: "charging.theorem2.min_tension_n"
+    check: "value > 0"
+  - id: theorem1.tensions_tracked
+    claim: "the tensions are well tracked (Theorem 3): rms tracking error below 10 % of the mean tension"
+    where: "Sec. 6.2.2, Fig. 11"
+    value: "charging.theorem1.tension_track_err_rms_n"
+    check: "value < 0.1 * charging.theorem1.mean_tension_n"
+  - id: theorem2.tensions_tracked
+    claim: "the tensions are well tracked (Theorem 3): rms tracking error below 10 % of the mean tension"
+    where: "Sec. 6.2.3, Fig. 16"
+    value: "charging.theorem2.tension_track_err_rms_n"
+    check: "value < 0.1 * charging.theorem2.mean_tension_n"
+  - id: theorem1.error_bounded
+    claim: "the joint-tracking error remains within a small bounded area: it ends below a tenth of its start"
+    where: "Sec. 6.2.2, Fig. 8"
+    value: "charging.theorem1.joint_err_norm_final"
+    check: "value < 0.1 * charging.theorem1.joint_err_norm_max_s1"
+  - id: theorem2.error_bounded
+    claim: "the joint-tracking error remains within a small bounded area: it ends below a tenth of its start"
+    where: "Sec. 6.2.3, Fig. 13"
+    value: "charging.theorem2.joint_err_norm_final"
+    check: "value < 0.1 * charging.theorem2.joint_err_norm_max_s1"
+  - id: theorem1.pi_not_converged
+    claim: "the adaptive parameters stay bounded and do not converge: ||pi_tilde|| reaches a non-null steady value"
+    where: "Sec. 6.2.2, Fig. 9"
+    value: "charging.theorem1.param_err_norm_final"
+    check: "0.1 * charging.theorem1.param_err_norm_initial < value and charging.theorem1.param_err_norm_max < 2 * charging.theorem1.param_err_norm_initial"
+  - id: theorem2.pi_not_converged
+    claim: "||pi_tilde|| stays bounded and reaches a non-null steady value (Theorem 2)"
+    where: "Sec. 6.2.3, Fig. 14a"
+    value: "charging.theorem2.param_err_norm_final"
+    check: "0.1 * charging.theorem2.param_err_norm_initial < value and charging.theorem2.param_err_norm_max < 2 * charging.theorem2.param_err_norm_initial"
+  - id: theorem2.varsigma_settles
+    claim: "varsigma_hat reaches near a non-null steady value: it changes by less than 5 % in the last second"
+    where: "Sec. 6.2.3, Fig. 14b"
+    value: "charging.theorem2.varsigma_hat_final"
+    check: "value > 0 and charging.theorem2.varsigma_hat_drift_last_s < 0.05"
+  - id: theorem2.smoother_start
+    claim: "the tracking in 0-1 s is more stable with Theorem 2 than with Theorem 1 (smaller largest error)"
+    where: "Sec. 6.2.3, Figs. 8, 13"
+    check: "charging.theorem2.joint_err_norm_max_s1 < charging.theorem1.joint_err_norm_max_s1"
+  - id: theorem2.error_grows_at_line
+    claim: "the joint error grows markedly at 5-6 s (start of the line) with Theorem 2, not with Theorem 1"
+    where: "Sec. 6.2.3, Figs. 8, 13"
+    value: "charging.theorem2.joint_err_rise_line_s1"
+    check: "value > 2 * charging.theorem1.joint_err_rise_line_s1 and value > 0.1 * charging.theorem2.joint_err_norm_max_s1"
+  - id: pid.larger_tensions
+    claim: "the PID's cable tensions are larger than both theorems' (more energy)"
+    where: "Sec. 6.2.4, Figs. 11, 16, 18"
+    value: "charging.pid.mean_tension_n"
+    check: "value > max(charging.theorem1.mean_tension_n, charging.theorem2.mean_tension_n)"
+  - id: theorems.beat_pid
+    claim: "both proposed controllers follow the path better than PID (mean path error)"
+    where: "Sec. 6.2.4, Fig. 17"
+    value: "charging.pid.ee_path_err_mean_mm"
+    check: "max(charging.theorem1.ee_path_err_mean_mm, charging.theorem2.ee_path_err_mean_mm) < value"

@@ -115,3 +115,168 @@ experiments:
           stick_enabled: true, stick_angle_deg: 14.74, stick_break_n: 3.0}
     variants: [{}]
     paper: {}
+
+# The claims ledger: every claim of Sec. IV as data (format: cdm_console/claims/ledger.py).
+# `check` relates metrics of named runs, EXPERIMENT[PARAM=VALUE].CONTROLLER.METRIC; `value` and
+# `paper` are the sim's and the paper's number shown side by side. A claim that fails carries
+# `why`, the physical reason found by investigation; no parameter is tuned to make a claim hold.
+# Table cells are read as "the controller achieves this or better" (check value <= paper): the
+# simulated rig, with its non-idealities off, should do no worse than the real one.
+claims:
+  - id: exp1.order.0kg
+    claim: "MAE: proposed < PID < kinematics, no load"
+    where: "Sec. IV Exp 1, Table I"
+    check: "exp1[load_kg=0].proposed.mae_deg < exp1[load_kg=0].pid.mae_deg < exp1[load_kg=0].kinematics.mae_deg"
+  - id: exp1.order.0.7kg
+    claim: "MAE: proposed < PID < kinematics, 0.7 kg"
+    where: "Sec. IV Exp 1, Table I"
+    check: "exp1[load_kg=0.7].proposed.mae_deg < exp1[load_kg=0.7].pid.mae_deg < exp1[load_kg=0.7].kinematics.mae_deg"
+  - id: exp1.order.1.5kg
+    claim: "MAE: proposed < PID < kinematics, 1.5 kg"
+    where: "Sec. IV Exp 1, Table I"
+    check: "exp1[load_kg=1.5].proposed.mae_deg < exp1[load_kg=1.5].pid.mae_deg < exp1[load_kg=1.5].kinematics.mae_deg"
+  - id: exp1.no_saturation
+    claim: "sigma(tau_R) never saturates at tau_m = 13.8 N·m"
+    where: "Sec. IV Exp 1"
+    check: "exp1[load_kg=0].proposed.sigma_saturated_s + exp1[load_kg=0.7].proposed.sigma_saturated_s + exp1[load_kg=1.5].proposed.sigma_saturated_s == 0"
+  - {id: table1.proposed.0kg, claim: "Table I: proposed MAE, no load", where: "Table I", value: "exp1[load_kg=0].proposed.mae_deg", paper: 0.010, check: "value <= paper"}
+  - {id: table1.proposed.0.7kg, claim: "Table I: proposed MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].proposed.mae_deg", paper: 0.012, check: "value <= paper"}
+  - {id: table1.proposed.1.5kg, claim: "Table I: proposed MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].proposed.mae_deg", paper: 0.015, check: "value <= paper"}
+  - {id: table1.pid.0kg, claim: "Table I: PID MAE, no load", where: "Table I", value: "exp1[load_kg=0].pid.mae_deg", paper: 0.033, check: "value <= paper"}
+  - {id: table1.pid.0.7kg, claim: "Table I: PID MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].pid.mae_deg", paper: 0.038, check: "value <= paper"}
+  - {id: table1.pid.1.5kg, claim: "Table I: PID MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].pid.mae_deg", paper: 0.047, check: "value <= paper"}
+  - {id: table1.kinematics.0kg, claim: "Table I: kinematics MAE, no load", where: "Table I", value: "exp1[load_kg=0].kinematics.mae_deg", paper: 0.094, check: "value <= paper"}
+  - {id: table1.kinematics.0.7kg, claim: "Table I: kinematics MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].kinematics.mae_deg", paper: 0.120, check: "value <= paper"}
+  - {id: table1.kinematics.1.5kg, claim: "Table I: kinematics MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].kinematics.mae_deg", paper: 0.238, check: "value <= paper"}
+  - id: exp2.order.2pi
+    claim: "MAE: proposed lowest at omega = 2 pi/s"
+    where: "Sec. IV Exp 2, Table II"
+    check: "exp2[omega=6.283185307179586].proposed.mae_deg < min(exp2[omega=6.283185307179586].pid.mae_deg, exp2[omega=6.283185307179586].kinematics.mae_deg)"
+  - id: exp2.order.3pi
+    claim: "MAE: proposed lowest at omega = 3 pi/s"
+    where: "Sec. IV Exp 2, Table II"
+    check: "exp2[omega=9.42477796076938].proposed.mae_deg < min(exp2[omega=9.42477796076938].pid.mae_deg, exp2[omega=9.42477796076938].kinematics.mae_deg)"
+  - id: exp2.4pi.pid_slightly_better
+    claim: "at omega = 4 pi/s the proposed MAE is slightly higher than PID's (sigma saturates in 0-1.8 s)"
+    where: "Sec. IV Exp 2, Table II, Figs. 5c, 6c"
+    check: "exp2[omega=12.566370614359172].proposed.mae_deg > exp2[omega=12.566370614359172].pid.mae_deg"
+  - id: exp2.4pi.window_order
+    claim: "from 1.8 s to 6 s at omega = 4 pi/s the proposed MAE is lower than PID's"
+    where: "Sec. IV Exp 2, Table II (last column)"
+    check: "exp2[omega=12.566370614359172].proposed.mae_deg_window < exp2[omega=12.566370614359172].pid.mae_deg_window"
+  - {id: table2.proposed.2pi, claim: "Table II: proposed MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].proposed.mae_deg", paper: 0.055, check: "value <= paper"}
+  - {id: table2.proposed.3pi, claim: "Table II: proposed MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].proposed.mae_deg", paper: 0.110, check: "value <= paper"}
+  - {id: table2.proposed.4pi, claim: "Table II: proposed MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg", paper: 0.270, check: "value <= paper"}
+  - {id: table2.proposed.4pi.window, claim: "Table II: proposed MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg_window", paper: 0.112, check: "value <= paper"}
+  - {id: table2.pid.2pi, claim: "Table II: PID MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].pid.mae_deg", paper: 0.185, check: "value <= paper"}
+  - {id: table2.pid.3pi, claim: "Table II: PID MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].pid.mae_deg", paper: 0.221, check: "value <= paper"}
+  - {id: table2.pid.4pi, claim: "Table II: PID MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg", paper: 0.234, check: "value <= paper"}
+  - {id: table2.pid.4pi.window, claim: "Table II: PID MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg_window", paper: 0.194, check: "value <= paper"}
+  - {id: table2.kinematics.2pi, claim: "Table II: kinematics MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].kinematics.mae_deg", paper: 0.168, check: "value <= paper"}
+  - {id: table2.kinematics.3pi, claim: "Table II: kinematics MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].kinematics.mae_deg", paper: 0.230, check: "value <= paper"}
+  - {id: table2.kinematics.4pi, claim: "Table II: kinematics MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg", paper: 0.300, check: "value <= paper"}
+  - {id: table2.kinematics.4pi.window, claim: "Table II: kinematics MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg_window", paper: 0.273, check: "value <= paper"}
+  - id: exp2.tau_floor.whole_run
+    claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (whole run)"
+    where: "Sec. IV Exp 2, Table III"
+    value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm"
+    paper: -3.57
+    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm, exp2[omega=12.566370614359172].proposed.tau_hat_min_nm) >= -3.57"
+  - id: exp2.tau_floor.window
+    claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (1.8-6 s, the steady motion)"
+    where: "Sec. IV Exp 2, Table III"
+    value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window"
+    paper: -3.57
+    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm_window, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm_window, exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window) >= -3.57"
+  - id: exp2.tau_others_lower.3pi
+    claim: "PID's and kinematics' tau_hat reach more negative values than the proposed one at 3 pi/s"
+    where: "Sec. IV Exp 2, Table III"
+    check: "max(exp2[omega=9.42477796076938].pid.tau_hat_min_nm_window, exp2[omega=9.42477796076938].kinematics.tau_hat_min_nm_window) < exp2[omega=9.42477796076938].proposed.tau_hat_min_nm_window"
+  - id: exp2.tau_others_lower.4pi
+    claim: "PID's and kinematics' tau_hat reach more negative values than the proposed one at 4 pi/s"
+    where: "Sec. IV Exp 2, Table III"
+    check: "max(exp2[omega=12.566370614359172].pid.tau_hat_min_nm_window, exp2[omega=12.566370614359172].kinematics.tau_hat_min_nm_window) < exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window"
+  - id: exp2.min_tension.proposed
+    claim: "the proposed controller's minimum cable tension is 10.65 N (above F_0) in all three tests"
+    where: "Sec. IV Exp 2"
+    value: "exp2[omega=12.566370614359172].proposed.min_tension_n_window"
+    paper: 10.65
+    check: "min(exp2[omega=6.283185307179586].proposed.min_tension_n_window, exp2[omega=9.42477796076938].proposed.min_tension_n_window, exp2[omega=12.566370614359172].proposed.min_tension_n_window) >= 10"
+  - id: exp2.min_tension.others
+    claim: "PID's and kinematics' minimum tensions fall below F_0 = 10 N (about 9 N) at 4 pi/s"
+    where: "Sec. IV Exp 2"
+    value: "exp2[omega=12.566370614359172].pid.min_tension_n_window"
+    paper: 9
+    check: "max(exp2[omega=12.566370614359172].pid.min_tension_n_window, exp2[omega=12.566370614359172].kinematics.min_tension_n_window) < 10"
+  - id: exp3.sigma_saturated
+    claim: "sigma(tau_R) saturates each time the joint moves rapidly"
+    where: "Sec. IV Exp 3, Fig. 8a"
+    value: "exp3.proposed.sigma_saturated_s"
+    check: "exp3.proposed.sigma_saturated_s > 0"
+  - id: exp3.less_overshoot
+    claim: "theta overshoots less with the proposed controller"
+    where: "Sec. IV Exp 3, Fig. 7a"
+    check: "exp3.proposed.overshoot_deg < exp3.pid.overshoot_deg"
+  - id: exp3.smaller_tau_range
+    claim: "the range of tau_hat is smaller with the proposed controller"
+    where: "Sec. IV Exp 3, Fig. 7b"
+    check: "exp3.proposed.tau_hat_span_nm < exp3.pid.tau_hat_span_nm"
+  - id: exp3.min_tension.proposed
+    claim: "minimum cable tension 11.08 N with the proposed controller (above F_0)"
+    where: "Sec. IV Exp 3"
+    value: "exp3.proposed.min_tension_n"
+    paper: 11.08
+    check: "value >= 10"
+  - id: exp3.min_tension.pid
+    claim: "minimum cable tension 9.08 N with PID (below F_0 = 10 N)"
+    where: "Sec. IV Exp 3"
+    value: "exp3.pid.min_tension_n"
+    paper: 9.08
+    check: "value < 10 and exp3.pid.min_tension_n < exp3.proposed.min_tension_n"
+  - id: exp4.moves_away
+    claim: "dragged, the joint moves away from theta_d = 0 in both directions (sigma saturated)"
+    where: "Sec. IV Exp 4, Fig. 9"
+    check: "exp4[tau_m=3].proposed.theta_min_deg < -5 and exp4[tau_m=3].proposed.theta_max_deg > 5"
+  - id: exp4.within.5nm
+    claim: "|tau_hat| < tau_m throughout at tau_m = 5 N·m"
+    where: "Sec. IV Exp 4, Fig. 9b"
+    value: "exp4[tau_m=5].proposed.tau_exceed_max_nm"
+    check: "exp4[tau_m=5].proposed.tau_exceed_s == 0"
+  - id: exp4.within.7nm
+    claim: "|tau_hat| < tau_m throughout at tau_m = 7 N·m"
+    where: "Sec. IV Exp 4, Fig. 9c"
+    value: "exp4[tau_m=7].proposed.tau_exceed_max_nm"
+    check: "exp4[tau_m=7].proposed.tau_exceed_s == 0"
+  - id: exp4.slightly_out.3nm
+    claim: "at tau_m = 3 N·m tau_hat sometimes goes slightly out of bounds (by less than 10 % of tau_m)"
+    where: "Sec. IV Exp 4, Fig. 9a"
+    value: "exp4[tau_m=3].proposed.tau_exceed_max_nm"
+    check: "0 < exp4[tau_m=3].proposed.tau_exceed_max_nm < 0.3"
+  - id: exp4.q_tilde.3nm
+    claim: "the motor position error |q_tilde| reaches about 1 degree at tau_m = 3 N·m"
+    where: "Sec. IV Exp 4, Fig. 8b"
+    value: "exp4[tau_m=3].proposed.q_tilde_max_deg"
+    paper: 1.0
+    check: "0.5 <= value <= 2"
+  - id: exp5.stick_held
+    claim: "the proposed controller stops the link at the stick; the stick holds"
+    where: "Sec. IV Exp 5, Figs. 10a, 11a"
+    value: "exp5.proposed.stick_peak_force_n"
+    check: "not exp5.proposed.stick_broken"
+  - id: exp5.stick_broken_by_pid
+    claim: "with PID the joint keeps moving and the stick breaks"
+    where: "Sec. IV Exp 5, Figs. 10b, 11b"
+    value: "exp5.pid.stick_peak_force_n"
+    check: "exp5.pid.stick_broken"
+  - id: exp5.tau_hat.proposed
+    claim: "held at the stick, tau_hat stays at about -2.1 N·m (proposed)"
+    where: "Sec. IV Exp 5, Fig. 10a"
+    value: "exp5.proposed.tau_hat_min_nm"
+    paper: -2.1
+    check: "abs(value - paper) <= 0.2"
+  - id: exp5.tau_hat.pid
+    claim: "with PID tau_hat quickly goes to -2.5 N·m, beyond the proposed controller's"
+    where: "Sec. IV Exp 5, Fig. 10b"
+    value: "exp5.pid.tau_hat_min_nm"
+    paper: -2.5
+    check: "abs(value - paper) <= 0.2 and value < exp5.proposed.tau_hat_min_nm - 0.2"

@@ -35,3 +35,34 @@ experiment:
   last_interval: {value: 105, unit: s, source: "Section 2.6.2: the last two intervals are 105 s long"}
   steps: {value: 9, unit: "-", source: "Section 2.6.2: nine steps"}
   step_amplitude: {value: 0.25, unit: rad, source: "Section 2.6.2: steps drawn in [-0.25, 0.25] rad"}
+
+# The claims ledger of Sections 2.6.2 and 4 (format: cdm_console/claims/ledger.py). The default run
+# is the paper's simulation: plant = controller's model (Table 1's mean cable parameters in both).
+# The variant with cable_draw=true draws the plant's cables within Table 1's uncertainty.
+claims:
+  - id: random_steps.error_below_1e-3
+    claim: "the joint error falls below 1e-3 rad at every equilibrium (plant = model, as in the paper)"
+    where: "Section 2.6.2, Figs. 5-6"
+    value: "random_steps.full_state.final_err_max_rad"
+    paper: 0.001
+    check: "value < paper"
+  - id: random_steps.v_non_increasing
+    claim: "the Lyapunov function V never increases along a step (plant = model)"
+    where: "Section 3, eqs. (20)-(25); Fig. 8"
+    value: "random_steps.full_state.v_increase_max"
+    check: "value <= 1e-9"
+  - id: random_steps.condition_46
+    claim: "the gains satisfy condition (46)"
+    where: "Section 4.2, eq. (46)"
+    check: "random_steps.full_state.gains_satisfy_46"
+  - id: random_steps.drawn_cables.error_below_1e-3
+    claim: "with the plant's cables drawn within Table 1's uncertainty the error still falls below 1e-3 rad"
+    where: "Section 2.6.2 (the paper simulates plant = model only; this variant tests the robustness it implies)"
+    value: "random_steps[cable_draw=true].full_state.final_err_max_rad"
+    paper: 0.001
+    check: "value < paper"
+  - id: random_steps.drawn_cables.v_non_increasing
+    claim: "with drawn cables V still never increases along a step"
+    where: "Section 3 (the paper's proof assumes the model's cable parameters)"
+    value: "random_steps[cable_draw=true].full_state.v_increase_max"
+    check: "value <= 1e-9"

@@ -15,7 +15,9 @@ from cdm_console.registry import get_kit
 
 KIT = get_kit("cdsm_3dof")
 METRICS = {"joint_err_norm_mean", "joint_err_norm_final", "ee_path_err_mean_mm", "ee_path_err_max_mm",
-           "min_tension_n", "max_tension_n", "tension_track_err_rms_n", "param_err_norm_final"}
+           "min_tension_n", "max_tension_n", "tension_track_err_rms_n", "param_err_norm_final", "joint_err_norm_max_s1",
+           "joint_err_rise_line_s1", "mean_tension_n", "param_err_norm_initial", "param_err_norm_max",
+           "varsigma_hat_final", "varsigma_hat_drift_last_s"}
 TABLE_3 = {"Lambda": 5, "KD_1": 5, "KD_2": 10, "KD_3": 5, "rho": 130, "Lambda1": 1, "K_s": 3, "K_r": 2,
            "Kpi_1": 2e3, "Kpi_2": 1e5, "Kpi_3": 5e4, "Kpi_8": 9e5, "Kpi_10": 9e6, "Kpi_13": 3e4, "pi_hat0_scale": 0.9}
 TABLE_4 = {"Lambda": 0.8, "KD_1": 5, "lambda_s": 0.5, "beta0": 0.01, "beta": 0.01, "eps2": 0.04, "varsigma0": 15,

@@ -25,7 +25,7 @@ def test_exp4_oracle_keeps_the_torque_bound(tau_m: float) -> None:
     metrics = run("exp4", "proposed", calibration="oracle", tau_m=tau_m)
     assert metrics["tau_exceed_s"] == 0.0
     assert max(abs(metrics["tau_hat_min_nm"]), abs(metrics["tau_hat_max_nm"])) <= tau_m
-    assert metrics["theta_range_deg"][0] < -5 and metrics["theta_range_deg"][1] > 5  # dragged both ways
+    assert metrics["theta_min_deg"] < -5 and metrics["theta_max_deg"] > 5  # dragged both ways
 
 
 def test_exp5_reports_the_stick() -> None:

@@ -112,6 +112,7 @@ SCHEMA: dict[str, Any] = {
              "centre_y": _q("length", signed=True), "arc_duration": _q("time"), "line_length": _q("length"),
              "line_duration": _q("time"), "initial_error": _q("angle", nonnegative=True)},
     "controllers": {"theorem1": _PRESET, "theorem2": _PRESET, "pid": _PRESET},
+    "claims": Scalar((list,), optional=True),
 }
 """What robot.yaml may contain (validated by cdm_console.model.robot_file, quantities to SI)."""
 

@@ -63,6 +63,7 @@ SCHEMA = {
     },
     "controllers": Scalar((dict,)),
     "experiments": Scalar((dict,)),
+    "claims": Scalar((list,), optional=True),
 }
 
 

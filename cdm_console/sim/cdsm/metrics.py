@@ -21,24 +21,47 @@ def _block(rec: Recorder, prefix: str, count: int) -> np.ndarray:
     return np.column_stack([rec.column(f"{prefix}{i}") for i in range(1, count + 1)])
 
 
-def charging_metrics(rec: Recorder) -> dict[str, Any]:
-    """Joint and end-effector path errors, tension extremes and tracking, final parameter error."""
+def charging_metrics(rec: Recorder, line_start_s: float) -> dict[str, Any]:
+    """Joint and end-effector path errors, tensions, tension tracking, parameter error and varsigma_hat.
+
+    `joint_err_rise_line_s1` is how far the joint-error norm climbs in the first second of the line
+    (Sec. 6.2.3: Theorem 2's error grows at 5-6 s, Theorem 1's does not), above its value when the
+    line starts; `joint_err_norm_max_s1` is the largest error norm in the run's first second.
+    `varsigma_hat_drift_last_s` is |varsigma_hat(end) - varsigma_hat(end - 1 s)| / varsigma_hat(end).
+    """
     if rec.length == 0:
         return {}
+    t = rec.column("t")
     joint_err = np.linalg.norm(_block(rec, "reference.q", 3) - _block(rec, "truth.q", 3), axis=1)
     path_err_mm = 1e3 * rec.column("truth.path_error_m")
     tension_err = _block(rec, "command.tension_d", 6) - _block(rec, "truth.tension", 6)
     pi_err = rec.column("truth.param_err_norm")
+    varsigma = rec.column("status.varsigma_hat")
+    line = (t >= line_start_s) & (t <= line_start_s + 1.0)
+    at_line = joint_err[np.searchsorted(t, line_start_s)] if t[-1] >= line_start_s else np.nan
+    last_s = np.searchsorted(t, t[-1] - 1.0)
     return {
         "joint_err_norm_mean": float(joint_err.mean()),
         "joint_err_norm_final": float(joint_err[-1]),
+        "joint_err_norm_max_s1": float(joint_err[t <= 1.0].max()),
+        "joint_err_rise_line_s1": _number(joint_err[line].max() - at_line if line.any() else np.nan),
         "ee_path_err_mean_mm": float(path_err_mm.mean()),
         "ee_path_err_max_mm": float(path_err_mm.max()),
         "min_tension_n": float(rec.column("truth.segment_tension_min").min()),
         "max_tension_n": float(rec.column("truth.segment_tension_max").max()),
+        "mean_tension_n": float(_block(rec, "truth.tension", 6).mean()),
         "tension_track_err_rms_n": float(np.sqrt(np.mean(tension_err**2))),
-        "param_err_norm_final": None if np.isnan(pi_err[-1]) else float(pi_err[-1]),
+        "param_err_norm_initial": _number(pi_err[0]),
+        "param_err_norm_max": _number(np.max(pi_err)),
+        "param_err_norm_final": _number(pi_err[-1]),
+        "varsigma_hat_final": _number(varsigma[-1]),
+        "varsigma_hat_drift_last_s": _number(abs(varsigma[-1] - varsigma[last_s]) / abs(varsigma[-1])),
     }
+
+
+def _number(value: float) -> float | None:
+    """A float, or None where the run has no such quantity (PID has no pi_hat, Theorem 1 no varsigma_hat)."""
+    return None if not np.isfinite(value) else float(value)
 
 
 def gain_conditions(sim: Any) -> list[dict[str, Any]]:

@@ -294,4 +294,4 @@ class CdsmSimulation:
                 "column_units": dict(COLUMN_UNITS), "gain_conditions": gain_conditions(self)}
 
     def metrics(self) -> dict[str, Any]:
-        return charging_metrics(self.recorder)
+        return charging_metrics(self.recorder, self.path.arc_duration_s)

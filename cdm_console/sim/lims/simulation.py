@@ -25,7 +25,7 @@ from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
 from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, encoder_step, quantise
 from cdm_console.params import ParamSet
 from cdm_console.sim.lims import kernel
-from cdm_console.sim.lims.metrics import lims_metrics, mae_between
+from cdm_console.sim.lims.metrics import lims_metrics
 from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 from cdm_console.sim.lims.view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
@@ -197,10 +197,8 @@ class LimsSimulation:
 
     def metrics(self) -> dict[str, Any]:
         """Metrics of the run so far (see `lims_metrics`)."""
-        result = lims_metrics(self.recorder, self.description.slack_limit_n, self.control_dt, self.plant.stick)
-        if self.mae_window_s is not None and result:
-            result["mae_deg_window"] = mae_between(self.recorder, *self.mae_window_s)
-        return result
+        return lims_metrics(self.recorder, self.description.slack_limit_n, self.control_dt, self.plant.stick,
+                            self.mae_window_s)
 
     # -- internals ------------------------------------------------------------------------------
 

@@ -1,0 +1,80 @@
+"""`cdm-console claims [--robot R] [--json]`: check every claim of the papers on simulated runs.
+
+Prints, per claim, HOLDS or FAILS, the sim's numbers the check read, the paper's number and,
+for a claim that fails, the physical reason written in the robot file (`why`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
+from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
+from cdm_console.registry import ROBOTS_DIR, get_kit, robot_names
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add `claims` to the `cdm-console` argument parser."""
+    parser = subparsers.add_parser("claims", help="check the papers' claims (the ledger in each robot file)")
+    parser.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) (default: all)")
+    parser.add_argument("--json", action="store_true", help="print one JSON list of results")
+    parser.add_argument("--workers", type=int, default=2, help="parallel processes (default 2)")
+    parser.set_defaults(func=cmd_claims)
+
+
+def robot_claims(robot: str) -> tuple[Claim, ...]:
+    """The shipped robot file's claims, checked against the robot's experiments and controllers."""
+    kit = get_kit(robot)
+    path = getattr(kit, "robot_file", ROBOTS_DIR / robot / "robot.yaml")
+    claims = load_claims(path)
+    check_against(claims, kit, str(path))
+    return claims
+
+
+def check_robot(robot: str, *, workers: int = 2, progress: Any = print_progress) -> list[ClaimResult]:
+    """Every claim of one robot, judged on its runs (each distinct run computed once)."""
+    claims = robot_claims(robot)
+    metrics = run_all(robot, needed_runs(claims), workers=workers, progress=progress)
+    return [judge(claim, metrics) for claim in claims]
+
+
+def cmd_claims(args: argparse.Namespace) -> int:
+    """Run the ledgers and print them; failing claims are results, not errors (exit 0)."""
+    if args.workers < 1:
+        raise ClaimsError(f"--workers: expected at least 1, got {args.workers}")
+    output = []
+    for robot in args.robot or robot_names():
+        results = check_robot(robot, workers=args.workers)
+        if args.json:
+            output.extend({"robot": robot, **r.as_dict()} for r in results)
+            continue
+        held = sum(r.holds for r in results)
+        print(f"\n{robot}: {held} of {len(results)} claims hold")
+        for result in results:
+            print(format_result(result))
+    if args.json:
+        print(json.dumps(output))
+    return 0
+
+
+def format_result(result: ClaimResult) -> str:
+    """A few lines per claim: verdict, claim and where, the numbers, the paper's, and why it fails."""
+    c = result.claim
+    lines = [f"  {'HOLDS' if result.holds else 'FAILS'}  {c.id}: {c.claim}  ({c.where})"]
+    if result.value is not None or c.paper is not None:
+        lines.append(f"         sim {_fmt(result.value)}   paper {_fmt(c.paper)}")
+    lines.append(f"         check: {c.check.text}")
+    lines.extend(f"           {label} = {_fmt(value)}" for label, value in result.numbers.items())
+    if result.problem:
+        lines.append(f"         not evaluated: {result.problem}")
+    if not result.holds and c.why:
+        lines.append(f"         why: {c.why.strip()}")
+    return "\n".join(lines)
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return "-" if value is None else str(value)

@@ -1,0 +1,100 @@
+"""The claims format: parsing checks, validating ledgers (one-line errors), judging claims."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cdm_console.claims.evaluate import judge, needed_runs
+from cdm_console.claims.expression import ExpressionError, RunRef, parse_check
+from cdm_console.claims.ledger import ClaimsError, claims_from, load_claims
+from cdm_console.registry import robot_names
+
+FILE = Path("robot.yaml")
+
+
+def test_a_check_names_runs_by_experiment_variant_and_controller() -> None:
+    check = parse_check("exp1[load_kg=0.7, calibration=oracle].proposed.mae_deg < 2 * exp1.pid.mae_deg")
+    first, second = check.refs
+    assert first.run == RunRef("exp1", "proposed", (("calibration", "oracle"), ("load_kg", 0.7)))
+    assert first.run.overrides == {"load_kg": 0.7} and first.run.calibration == "oracle"
+    assert second.run == RunRef("exp1", "pid") and second.metric == "mae_deg"
+    assert check.evaluate({first: 0.01, second: 0.02}) is True
+    assert check.evaluate({first: 0.05, second: 0.02}) is False
+
+
+@pytest.mark.parametrize("text", [
+    "__import__('os').system('true') or exp1.pid.mae_deg",
+    "exp1.pid.mae_deg.real > 0",
+    "exp1.pid.mae_deg > len('x')",
+    "exp1.pid.mae_deg > 'a'",
+    "1 < 2",
+    "exp1[load_kg].pid.mae_deg > 0",
+    "exp1.pid.mae_deg >",
+])
+def test_anything_outside_the_grammar_is_refused(text: str) -> None:
+    with pytest.raises(ExpressionError, match=r"check|variant"):
+        parse_check(text)
+
+
+def _entry(**changes: object) -> dict:
+    entry = {"id": "c1", "claim": "PID is worse", "where": "Table I",
+             "check": "exp1.proposed.mae_deg < exp1.pid.mae_deg"}
+    entry.update(changes)
+    return {k: v for k, v in entry.items() if v is not None}
+
+
+@pytest.mark.parametrize(("changes", "message"), [
+    ({"check": None}, r"claims\[0\]\.check: missing"),
+    ({"colour": "red"}, r"claims\[0\]: unknown key 'colour'"),
+    ({"check": "exp1.pid.mae_deg <"}, r"claims\[0\] \(c1\): check"),
+    ({"paper": [1, 2]}, r"claims\[0\] \(c1\)\.paper: expected"),
+    ({"value": "exp1.pid.mae_deg + exp1.proposed.mae_deg"}, r"\.value: expected exactly one run metric"),
+])
+def test_a_bad_claim_is_refused_naming_the_file_and_field(changes: dict, message: str) -> None:
+    with pytest.raises(ClaimsError, match=message) as error:
+        claims_from([_entry(**changes)], FILE)
+    assert str(error.value).startswith("robot.yaml: ")
+
+
+def test_ids_are_unique_and_the_list_is_a_list() -> None:
+    with pytest.raises(ClaimsError, match=r"claims\[1\]\.id: 'c1' is used twice"):
+        claims_from([_entry(), _entry()], FILE)
+    with pytest.raises(ClaimsError, match="claims: expected a list"):
+        claims_from({"c1": _entry()}, FILE)
+    assert claims_from(None, FILE) == ()
+
+
+def test_value_and_paper_are_names_in_the_check() -> None:
+    (claim,) = claims_from([_entry(value="exp1.proposed.mae_deg", paper=0.012, check="value <= paper")], FILE)
+    run = RunRef("exp1", "proposed")
+    assert judge(claim, {run: {"mae_deg": 0.002, "health": "ok"}}).holds
+    result = judge(claim, {run: {"mae_deg": 0.02, "health": "ok"}})
+    assert not result.holds and result.value == 0.02 and result.numbers == {"exp1.proposed.mae_deg": 0.02}
+
+
+def test_a_stopped_run_or_a_missing_metric_fails_and_says_why() -> None:
+    (claim,) = claims_from([_entry()], FILE)
+    runs = needed_runs([claim])
+    assert runs == [RunRef("exp1", "proposed"), RunRef("exp1", "pid")]
+    stopped = judge(claim, {runs[0]: {"mae_deg": 0.1, "health": "diverged at t = 1 s"}, runs[1]: {"mae_deg": 1.0}})
+    assert not stopped.holds and "exp1.proposed stopped: diverged" in stopped.problem
+    missing = judge(claim, {runs[0]: {"mae_deg": 0.1, "health": "ok"}, runs[1]: {"health": "ok"}})
+    assert not missing.holds and "has no metric 'mae_deg'" in missing.problem
+
+
+@pytest.mark.parametrize("robot", robot_names())
+def test_every_shipped_ledger_loads_and_names_real_runs(robot: str) -> None:
+    from cdm_console.claims.cli import robot_claims
+
+    claims = robot_claims(robot)
+    assert claims, f"{robot} has no claims"
+    assert all(claim.runs and claim.where for claim in claims)
+
+
+def test_a_ledger_file_that_is_not_yaml_is_one_line(tmp_path: Path) -> None:
+    path = tmp_path / "robot.yaml"
+    path.write_text("claims: [\n", encoding="utf-8")
+    with pytest.raises(ClaimsError, match=r"robot\.yaml: cannot read"):
+        load_claims(path)
