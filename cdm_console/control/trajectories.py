@@ -11,10 +11,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba.extending import register_jitable
 
 from cdm_console.params import Param, ParamError, ParamSet
 
 TRAJECTORY_TYPES = ("cosine_ramp", "sine", "steps", "hold", "waypoints")
+#: The types `analytic_reference` evaluates, by their index there (waypoints need the spline).
+ANALYTIC_TYPES = TRAJECTORY_TYPES[:4]
 
 
 def parse_waypoints(text: str) -> tuple[np.ndarray, np.ndarray]:
@@ -58,6 +61,24 @@ TRAJECTORY_PARAMS: tuple[Param, ...] = (
 )
 
 
+@register_jitable
+def analytic_reference(kind: int, offset: float, amplitude: float, ramp_time: float, omega: float, step: float,
+                       step_period: float, n_steps: int, t: float) -> tuple[float, float, float]:
+    """(theta_d, dtheta_d, ddtheta_d) at t of the analytic type ANALYTIC_TYPES[kind] (angles in rad)."""
+    if kind == 0:
+        w = math.pi / ramp_time
+        a = amplitude
+        return offset + a * (1.0 - math.cos(w * t)), a * w * math.sin(w * t), a * w * w * math.cos(w * t)
+    if kind == 1:
+        w, a = omega, amplitude
+        return offset + a * math.sin(w * t), a * w * math.cos(w * t), -a * w * w * math.sin(w * t)
+    if kind == 2:
+        k = int(t // step_period)
+        level = k if k <= n_steps else max(0, 2 * n_steps - k)
+        return offset + level * step, 0.0, 0.0
+    return offset, 0.0, 0.0
+
+
 @dataclass(frozen=True)
 class Reference:
     """theta_d and its first two derivatives (rad, rad/s, rad/s²)."""
@@ -80,6 +101,7 @@ class Trajectory:
         self.step_period = params["step_period_s"]
         self.n_steps = params["n_steps"]
         self.spline = None
+        self._analytic = self.analytic
         if self.kind == "waypoints":
             from scipy.interpolate import CubicSpline  # scipy loads in ~1 s: only when waypoints are used
 
@@ -87,28 +109,23 @@ class Trajectory:
             self.spline = CubicSpline(times, angles, bc_type="clamped")
             self.spline_end = float(times[-1])
 
+    @property
+    def analytic(self) -> tuple[int, float, float, float, float, float, float, int] | None:
+        """The leading arguments of `analytic_reference` for this trajectory (None for waypoints)."""
+        if self.kind not in ANALYTIC_TYPES:
+            return None
+        return (ANALYTIC_TYPES.index(self.kind), self.offset, self.amplitude, self.ramp_time, self.omega, self.step,
+                self.step_period, self.n_steps)
+
     def __call__(self, t: float) -> Reference:
         """The reference at time t."""
-        if self.kind == "cosine_ramp":
-            w = math.pi / self.ramp_time
-            a = self.amplitude
-            return Reference(
-                self.offset + a * (1.0 - math.cos(w * t)), a * w * math.sin(w * t), a * w * w * math.cos(w * t)
-            )
-        if self.kind == "sine":
-            w, a = self.omega, self.amplitude
-            return Reference(self.offset + a * math.sin(w * t), a * w * math.cos(w * t), -a * w * w * math.sin(w * t))
-        if self.kind == "steps":
-            k = int(t // self.step_period)
-            level = k if k <= self.n_steps else max(0, 2 * self.n_steps - k)
-            return Reference(self.offset + level * self.step, 0.0, 0.0)
-        if self.kind == "waypoints":
-            assert self.spline is not None
-            tc = min(t, self.spline_end)
-            moving = t < self.spline_end
-            return Reference(
-                float(self.spline(tc)),
-                float(self.spline(tc, 1)) if moving else 0.0,
-                float(self.spline(tc, 2)) if moving else 0.0,
-            )
-        return Reference(self.offset, 0.0, 0.0)
+        if self.kind != "waypoints":
+            return Reference(*analytic_reference(*self._analytic, t))
+        assert self.spline is not None
+        tc = min(t, self.spline_end)
+        moving = t < self.spline_end
+        return Reference(
+            float(self.spline(tc)),
+            float(self.spline(tc, 1)) if moving else 0.0,
+            float(self.spline(tc, 2)) if moving else 0.0,
+        )

@@ -7,7 +7,6 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from cdm_console.calibration import store as calibration_store
 from cdm_console.control.lims import kinematics, pid, proposed
 from cdm_console.control.lims.knowledge import ElbowKnowledge
 from cdm_console.control.trajectories import TRAJECTORY_PARAMS
@@ -111,6 +110,8 @@ class LimsKit:
         elif calibration == "oracle":
             kin = true_fkin(params, d)
         else:
+            from cdm_console.calibration import store as calibration_store  # scipy: only for saved calibrations
+
             saved = calibration_store.resolve(self.name, calibration)
             kin = saved.kinematics(ideal_fkin(d.n_segments, d.d_m, d.rho_m))
             calibration = saved.id

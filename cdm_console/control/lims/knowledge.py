@@ -11,7 +11,35 @@ import math
 from dataclasses import dataclass
 from typing import Protocol
 
+from numba.extending import register_jitable
+
 from cdm_console.model.lims.description import LinkInertia
+
+G0 = 9.81
+"""Gravity of the Appendix's regressor (m/s²)."""
+
+
+@register_jitable
+def nominal_dl_dtheta(n_segments: float, d_m: float, theta: float) -> float:
+    """Nominal d l / d theta = -n d cos(theta/2) (eq. 18)."""
+    return -n_segments * d_m * math.cos(0.5 * theta)
+
+
+@register_jitable
+def motor_target(torque: float, kbar_n_per_m: float, dl_dtheta: float, rho_m: float, fkin: float) -> float:
+    """q_d of eq. (19) from the torque wanted, k-bar, dl/dtheta and f_kin at theta."""
+    return torque / (2.0 * kbar_n_per_m * -dl_dtheta) / rho_m + fkin
+
+
+@register_jitable
+def elbow_regressor(h_m: float, theta: float, dtheta: float, ddtheta: float) -> tuple[float, float, float]:
+    """Y(theta, dtheta, ddtheta) of the Appendix, so that Y p = J th'' + C th' + g, p = [m e, m, m e^2 + J_c]."""
+    half = 0.5 * (theta + 0.5 * math.pi)
+    return (
+        h_m * math.cos(half) * ddtheta - 0.25 * h_m * math.sin(half) * dtheta * dtheta - G0 * math.cos(theta),
+        0.25 * h_m * h_m * ddtheta - 0.5 * G0 * h_m * math.sin(half),
+        ddtheta,
+    )
 
 
 class Kinematics(Protocol):
@@ -54,11 +82,11 @@ class ElbowKnowledge:
 
     def dl_dtheta(self, theta: float) -> float:
         """Nominal d l / d theta = -n d cos(theta/2) (eq. 18), used to turn torque into deformation."""
-        return -self.n_segments * self.d_m * math.cos(0.5 * theta)
+        return nominal_dl_dtheta(self.n_segments, self.d_m, theta)
 
     def motor_target(self, theta: float, torque: float, kbar_n_per_m: float) -> float:
         """q_d of eq. (19): the motor angle that makes the cables produce `torque` at theta."""
-        return torque / (2.0 * kbar_n_per_m * -self.dl_dtheta(theta)) / self.rho_m + self.kinematics.fkin(theta)
+        return motor_target(torque, kbar_n_per_m, self.dl_dtheta(theta), self.rho_m, self.kinematics.fkin(theta))
 
     def initial_parameters(self) -> list[float]:
         """p = [m e, m, m e^2 + J_c] from the nominal link (Appendix)."""
@@ -67,10 +95,4 @@ class ElbowKnowledge:
 
     def regressor(self, theta: float, dtheta: float, ddtheta: float) -> tuple[float, float, float]:
         """Y(theta, dtheta, ddtheta) of the Appendix, so that Y p = J th'' + C th' + g."""
-        h, g0 = self.h_m, 9.81
-        half = 0.5 * (theta + 0.5 * math.pi)
-        return (
-            h * math.cos(half) * ddtheta - 0.25 * h * math.sin(half) * dtheta * dtheta - g0 * math.cos(theta),
-            0.25 * h * h * ddtheta - 0.5 * g0 * h * math.sin(half),
-            ddtheta,
-        )
+        return elbow_regressor(self.h_m, theta, dtheta, ddtheta)

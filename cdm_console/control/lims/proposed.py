@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import math
 
+from numba.extending import register_jitable
+
 from cdm_console.control.lims.base import ControlOutput, controller_params
 from cdm_console.control.lims.cable_loop import CABLE_LOOP_PARAMS, KBAR_PARAM, MotorSetpoint
 from cdm_console.control.lims.knowledge import ElbowKnowledge, Measurement
@@ -34,6 +36,7 @@ JOINT_LOOP_PARAMS: tuple[Param, ...] = (
 PARAMS = controller_params(JOINT_LOOP_PARAMS, CABLE_LOOP_PARAMS)
 
 
+@register_jitable
 def saturate(value: float, bound: float) -> float:
     """sigma of eq. (7)."""
     return bound if value > bound else (-bound if value < -bound else value)

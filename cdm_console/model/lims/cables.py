@@ -2,12 +2,39 @@
 
 Cable deformation l = rho (q - f_kin(theta)); cable 1 stretches by l, cable 2 by -l:
     F1 = max(0, F_p + k l),  F2 = max(0, F_p - k l),  tau = -(dl/dtheta) (F1 - F2).
+
+The laws are written once, as `fkin_terms` and `cable_tensions`: plain Python here, compiled into
+the plant kernel and the compiled tick (numba's `register_jitable`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+from numba.extending import register_jitable
+
+
+@register_jitable
+def fkin_terms(amplitude: float, offset: float, ripple: float, theta: float, sin_half: float,
+               cos_half: float) -> tuple[float, float]:
+    """(f_kin, d f_kin / d theta) in motor radians; sin_half, cos_half = sin, cos(theta / 2), which the
+    plant kernel has at hand already."""
+    value = amplitude * sin_half + offset
+    slope = 0.5 * amplitude * cos_half
+    if ripple != 0.0:
+        value += ripple * math.sin(3.0 * theta)
+        slope += 3.0 * ripple * math.cos(3.0 * theta)
+    return value, slope
+
+
+@register_jitable
+def cable_tensions(stiffness_n_per_m: float, pretension_n: float, rho_m: float,
+                   motor_excess_rad: float) -> tuple[float, float]:
+    """(F1, F2) of the antagonistic pair, each clipped at zero tension, for the deformation
+    l = rho (q - f_kin(theta)) given as rho and the motor excess q - f_kin(theta)."""
+    stretch = stiffness_n_per_m * rho_m * motor_excess_rad
+    return max(0.0, pretension_n + stretch), max(0.0, pretension_n - stretch)
 
 
 @dataclass(frozen=True)
@@ -32,15 +59,15 @@ class FkinModel:
         object.__setattr__(self, "_offset", self.offset_m / self.rho_m)
         object.__setattr__(self, "_ripple", self.ripple_m / self.rho_m)
 
+    @property
+    def coefficients(self) -> tuple[float, float, float]:
+        """(amplitude, offset, ripple) in motor radians, the arguments of `fkin_terms`."""
+        return self._amplitude, self._offset, self._ripple
+
     def evaluate(self, theta: float) -> tuple[float, float]:
         """(f_kin(theta), d f_kin / d theta) in one go."""
-        amplitude, ripple = self._amplitude, self._ripple
-        value = amplitude * math.sin(0.5 * theta) + self._offset
-        slope = 0.5 * amplitude * math.cos(0.5 * theta)
-        if ripple:
-            value += ripple * math.sin(3.0 * theta)
-            slope += 3.0 * ripple * math.cos(3.0 * theta)
-        return value, slope
+        return fkin_terms(self._amplitude, self._offset, self._ripple, theta, math.sin(0.5 * theta),
+                          math.cos(0.5 * theta))
 
     def fkin(self, theta: float) -> float:
         """f_kin(theta) (rad of motor)."""
@@ -65,8 +92,7 @@ class HookeCables:
 
     def tensions(self, deformation_m: float) -> tuple[float, float]:
         """(F1, F2) for cable deformation l."""
-        stretch = self.stiffness_n_per_m * deformation_m
-        return max(0.0, self.pretension_n + stretch), max(0.0, self.pretension_n - stretch)
+        return cable_tensions(self.stiffness_n_per_m, self.pretension_n, 1.0, deformation_m)
 
     def elastic_energy(self, deformation_m: float) -> float:
         """Strain energy relative to l = 0 (J); consistent with `tensions`, including slack."""

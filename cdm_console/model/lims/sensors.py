@@ -2,6 +2,8 @@
 
 Each non-ideality is off by default (resolution 0 = ideal). Quantised encoders report the
 velocity as the difference of successive readings over the control period, as the PC does.
+The drive's own encoder (in the plant kernel) and the compiled tick read through the same
+`quantise` and `differenced_reading` (numba's `register_jitable`).
 """
 
 from __future__ import annotations
@@ -9,10 +11,25 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from numba.extending import register_jitable
 
+
+@register_jitable
 def quantise(value: float, step: float) -> float:
     """Round down to the sensor's resolution (step 0 = ideal)."""
     return value if step <= 0.0 else math.floor(value / step) * step
+
+
+@register_jitable
+def differenced_reading(position: float, velocity: float, step: float, last: float, has_last: bool,
+                        period_s: float) -> tuple[float, float, float, bool]:
+    """(reading, velocity estimate, new last reading, new has-last): ideal when step is 0, else the
+    quantised position and the backward difference of successive readings (0 at the first)."""
+    if step <= 0.0:
+        return position, velocity, last, has_last
+    reading = quantise(position, step)
+    estimate = (reading - last) / period_s if has_last else 0.0
+    return reading, estimate, reading, True
 
 
 @dataclass
@@ -21,15 +38,14 @@ class DifferencingEncoder:
 
     step: float
     period_s: float
-    _last: float | None = None
+    last: float = 0.0
+    """The previous quantised reading (valid when `has_last`)."""
+    has_last: bool = False
 
     def read(self, position: float, velocity: float) -> tuple[float, float]:
         """(reading, velocity estimate)."""
-        if self.step <= 0.0:
-            return position, velocity
-        reading = quantise(position, self.step)
-        estimate = 0.0 if self._last is None else (reading - self._last) / self.period_s
-        self._last = reading
+        reading, estimate, self.last, self.has_last = differenced_reading(
+            position, velocity, self.step, self.last, self.has_last, self.period_s)
         return reading, estimate
 
 

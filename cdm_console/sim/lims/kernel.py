@@ -18,7 +18,9 @@ import math
 import numpy as np
 from numba import njit
 
+from cdm_console.model.lims.cables import cable_tensions, fkin_terms
 from cdm_console.model.lims.drive import drive_torque
+from cdm_console.model.lims.sensors import differenced_reading
 from cdm_console.model.lims.trig_series import TrigSeries
 
 # plant array
@@ -67,15 +69,9 @@ def derivative(theta: float, dtheta: float, q: float, dq: float, u: float, plant
         dtip_z += 0.5 * k * (series[9, k] * ck - series[8, k] * sk)
 
     rho = plant[RHO]
-    fkin = plant[FK_AMPLITUDE] * s1 + plant[FK_OFFSET]
-    slope = 0.5 * plant[FK_AMPLITUDE] * c1
-    if plant[FK_RIPPLE] != 0.0:
-        fkin += plant[FK_RIPPLE] * math.sin(3.0 * theta)
-        slope += 3.0 * plant[FK_RIPPLE] * math.cos(3.0 * theta)
-    stretch = plant[STIFFNESS] * rho * (q - fkin)
-    f1 = plant[PRETENSION] + stretch
-    f2 = plant[PRETENSION] - stretch
-    tension_difference = (f1 if f1 > 0.0 else 0.0) - (f2 if f2 > 0.0 else 0.0)
+    fkin, slope = fkin_terms(plant[FK_AMPLITUDE], plant[FK_OFFSET], plant[FK_RIPPLE], theta, s1, c1)
+    f1, f2 = cable_tensions(plant[STIFFNESS], plant[PRETENSION], rho, q - fkin)
+    tension_difference = f1 - f2
 
     torque = rho * slope * tension_difference - plant[DAMPING] * dtheta
     if plant[JOINT_COULOMB] != 0.0:
@@ -105,12 +101,9 @@ def advance(state: np.ndarray, t: float, periods: int, substeps: int, drive_peri
     h = drive_period / substeps
     hh, h6 = 0.5 * h, h / 6.0
     for _ in range(periods):
-        q_meas, dq_meas = q, dq
-        step = encoder[ENC_STEP]
-        if step > 0.0:
-            q_meas = math.floor(q / step) * step
-            dq_meas = (q_meas - encoder[ENC_LAST]) / drive_period if encoder[ENC_HAS_LAST] != 0.0 else 0.0
-            encoder[ENC_LAST], encoder[ENC_HAS_LAST] = q_meas, 1.0
+        q_meas, dq_meas, last, has_last = differenced_reading(q, dq, encoder[ENC_STEP], encoder[ENC_LAST],
+                                                              encoder[ENC_HAS_LAST] != 0.0, drive_period)
+        encoder[ENC_LAST], encoder[ENC_HAS_LAST] = last, 1.0 if has_last else 0.0
         u = drive_torque(command, command_time, t, q_meas, dq_meas)
         for _ in range(substeps):
             a1, b1 = derivative(th, dth, q, dq, u, plant, series, hand, stick)

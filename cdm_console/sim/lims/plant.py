@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cdm_console.model.lims.cables import FkinModel, HookeCables
+from cdm_console.model.lims.cables import FkinModel, HookeCables, cable_tensions
 from cdm_console.model.lims.drive import DriveCommand, pack
 from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.sim.lims import kernel
@@ -91,8 +91,9 @@ class LimsPlant:
 
     def tensions(self) -> tuple[float, float]:
         """True cable tensions (F1, F2) now."""
-        s = self.state
-        return self.config.cables.tensions(self.config.rho_m * (s.q - self.config.fkin.fkin(s.theta)))
+        s, cfg = self.state, self.config
+        return cable_tensions(cfg.cables.stiffness_n_per_m, cfg.cables.pretension_n, cfg.rho_m,
+                              s.q - cfg.fkin.fkin(s.theta))
 
     def cable_torque(self) -> float:
         """True joint torque produced by the cables now (N·m)."""
