@@ -12,7 +12,9 @@ import math
 import numpy as np
 import pytest
 
-from cdm_console.model.lims.dynamics import ElbowDynamics, build_model, combined_link
+from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
+
+from .closed_forms import combined_link, coriolis_times_rate, series_slope
 
 G0 = 9.81
 CONFIGURATIONS = [(theta, rate) for theta in np.linspace(-1.5, 1.5, 25) for rate in (-3.0, 0.7)]
@@ -37,7 +39,7 @@ def test_pinocchio_matches_appendix(description, load_kg: float) -> None:
         j_pin, _ = dynamics.terms(theta, rate)
         assert j_pin == pytest.approx(inertia, rel=1e-9)
         assert dynamics.gravity(theta) == pytest.approx(gravity, rel=1e-9)
-        assert dynamics.coriolis_times_rate(theta, rate) == pytest.approx(coriolis, rel=1e-9, abs=1e-12)
+        assert coriolis_times_rate(dynamics, theta, rate) == pytest.approx(coriolis, rel=1e-9, abs=1e-12)
 
 
 def test_regressor_times_true_parameters_is_pinocchio(description) -> None:
@@ -67,7 +69,7 @@ def test_compiled_series_reproduce_live_pinocchio(description, load_kg: float) -
         assert series.gravity(theta) + series.coriolis(theta) * rate**2 == pytest.approx(bias, rel=1e-11, abs=1e-13)
         tip, dtip = dynamics.tip_kinematics(theta)
         assert series.tip_x(theta) == pytest.approx(tip[0], abs=1e-13)
-        assert series.tip_z.slope(theta) == pytest.approx(dtip[2], abs=1e-12)
+        assert series_slope(series.tip_z, theta) == pytest.approx(dtip[2], abs=1e-12)
 
 
 def test_tip_is_244_mm_from_the_rolling_centre(description) -> None:

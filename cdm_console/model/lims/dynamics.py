@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from cdm_console.model.lims.description import LimsDescription, LinkInertia
+from cdm_console.model.lims.description import LimsDescription
 from cdm_console.model.lims.trig_series import SeriesError, TrigSeries, identify
 from cdm_console.model.robot_file import RobotFileError
 
@@ -67,18 +67,6 @@ class ElbowSeries:
     tip_z: TrigSeries
 
 
-def combined_link(link: LinkInertia, load_kg: float, tip_distance_m: float) -> LinkInertia:
-    """The link with a point load at the tip, as one rigid body (mass, CoM distance, J about CoM)."""
-    mass = link.mass_kg + load_kg
-    com = (link.mass_kg * link.com_distance_m + load_kg * tip_distance_m) / mass
-    inertia = (
-        link.inertia_com_kgm2
-        + link.mass_kg * (link.com_distance_m - com) ** 2
-        + load_kg * (tip_distance_m - com) ** 2
-    )
-    return LinkInertia(mass, com, inertia)
-
-
 @dataclass
 class ElbowDynamics:
     """Projected 1-DOF dynamics J(theta), h(theta, dtheta), tip kinematics, energy."""
@@ -114,10 +102,6 @@ class ElbowDynamics:
     def gravity(self, theta: float) -> float:
         """g(theta) = dV/dtheta."""
         return self.terms(theta, 0.0)[1]
-
-    def coriolis_times_rate(self, theta: float, dtheta: float) -> float:
-        """C(theta, dtheta) dtheta."""
-        return self.terms(theta, dtheta)[1] - self.terms(theta, 0.0)[1]
 
     def tip_kinematics(self, theta: float) -> tuple[np.ndarray, np.ndarray]:
         """Tip position (world, m) and d(position)/d(theta) (m/rad), both 3-vectors."""

@@ -37,10 +37,6 @@ class TrigSeries:
     def __call__(self, theta: float) -> float:
         return series_value(self.a, self.b, 0.5 * theta)
 
-    def slope(self, theta: float) -> float:
-        """d f / d theta."""
-        return series_slope(self.a, self.b, 0.5 * theta)
-
 
 def identify(function: Callable[[float], float], name: str) -> TrigSeries:
     """Coefficients of `function(theta)` (periodic in phi = theta/2), checked on off-grid points."""
@@ -73,16 +69,4 @@ def series_value(a: np.ndarray, b: np.ndarray, phi: float) -> float:
     for k in range(1, a.shape[0]):
         ck, sk = ck * c1 - sk * s1, sk * c1 + ck * s1
         total += a[k] * ck + b[k] * sk
-    return total
-
-
-@njit(cache=True)
-def series_slope(a: np.ndarray, b: np.ndarray, phi: float) -> float:
-    """d/d theta of the series at phi = theta/2."""
-    c1, s1 = math.cos(phi), math.sin(phi)
-    ck, sk = 1.0, 0.0
-    total = 0.0
-    for k in range(1, a.shape[0]):
-        ck, sk = ck * c1 - sk * s1, sk * c1 + ck * s1
-        total += 0.5 * k * (b[k] * ck - a[k] * sk)
     return total
