@@ -14,6 +14,16 @@ class Recorder:
         self._data = np.empty((capacity, len(columns)))
         self.length = 0
 
+    @property
+    def data(self) -> np.ndarray:
+        """The whole buffer (rows beyond `length` unused): what a compiled tick writes rows into."""
+        return self._data
+
+    def reserve(self, rows: int) -> None:
+        """Make room for `rows` rows in all (doubling), so that a compiled tick can write them in place."""
+        while self._data.shape[0] < rows:
+            self._data = np.concatenate([self._data, np.empty_like(self._data)])
+
     def append(self, row: list[float]) -> None:
         """Add one row (values in column order)."""
         if self.length == self._data.shape[0]:

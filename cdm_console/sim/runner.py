@@ -8,9 +8,13 @@ from typing import Any
 
 
 def run_to_end(sim: Any, on_tick: Callable[[], None] | None = None) -> float:
-    """Step `sim` to its duration (or until it diverges); returns the wall time taken."""
+    """Step `sim` to its duration (or until it diverges); returns the wall time taken. Without `on_tick`,
+    a simulation that offers `step_many` (many ticks in one call, e.g. compiled) is handed them all."""
     ticks = round(sim.duration_s / sim.control_dt) - round(sim.t / sim.control_dt)
     start = time.perf_counter()
+    if on_tick is None and hasattr(sim, "step_many"):
+        sim.step_many(ticks)
+        return time.perf_counter() - start
     for _ in range(ticks):
         sim.step()
         if on_tick is not None:

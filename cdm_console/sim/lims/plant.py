@@ -86,7 +86,8 @@ class LimsPlant:
     t: float = 0.0
 
     def __post_init__(self) -> None:
-        self._encoder = np.zeros(3)
+        self.encoder = np.zeros(3)
+        """The drive's motor encoder state (step, last reading, has-last), updated by the kernel."""
         self._packed: tuple[object, object, np.ndarray, np.ndarray] | None = None
 
     def tensions(self) -> tuple[float, float]:
@@ -106,20 +107,20 @@ class LimsPlant:
         tip, dtip = self.dynamics.tip_kinematics(s.theta)
         return self.hand.force(tip, dtip * s.dtheta)
 
-    def _constants(self) -> tuple[np.ndarray, np.ndarray]:
+    def constants(self) -> tuple[np.ndarray, np.ndarray]:
         """Packed config and series, rebuilt only when the config or the dynamics object changed."""
         if self._packed is None or self._packed[0] is not self.config or self._packed[1] is not self.dynamics:
             series = self.dynamics.series()
             packed_series = kernel.pack_series(series.inertia, series.gravity, series.coriolis,
                                                series.tip_x, series.tip_z)
             self._packed = (self.config, self.dynamics, self.config.packed(), packed_series)
-            self._encoder[kernel.ENC_STEP] = self.config.motor_encoder_step_rad
+            self.encoder[kernel.ENC_STEP] = self.config.motor_encoder_step_rad
         return self._packed[2], self._packed[3]
 
     def advance(self, command: DriveCommand, duration_s: float) -> None:
         """Latch `command` in the drive and integrate for `duration_s` (a whole number of drive periods)."""
         cfg = self.config
-        plant, series = self._constants()
+        plant, series = self.constants()
         target = self.hand.target_world_m
         hand = np.zeros(5) if target is None else np.array(
             [1.0, target[0], target[2], self.hand.stiffness_n_per_m, self.hand.damping_n_s_per_m])
@@ -127,7 +128,7 @@ class LimsPlant:
         x = np.array([s.theta, s.dtheta, s.q, s.dq])
         self.t = kernel.advance(x, self.t, round(duration_s / cfg.drive_period_s), cfg.plant_steps_per_drive,
                                 cfg.drive_period_s, pack(command), plant, series, hand,
-                                self.stick.packed if self.stick is not None else NO_STICK, self._encoder)
+                                self.stick.packed if self.stick is not None else NO_STICK, self.encoder)
         s.theta, s.dtheta, s.q, s.dq = (float(v) for v in x)
         if self.stick is not None:
             self.stick.note_break()

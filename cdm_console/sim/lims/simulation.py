@@ -114,7 +114,6 @@ class LimsSimulation:
         self.pc_motor_encoder = DifferencingEncoder(counts_step(p["motor_encoder_counts"]), self.control_dt)
         self.delay_line: deque[DriveCommand] = deque()
         self.recorder = Recorder(COLUMNS, capacity=max(1024, int(self.duration_s / self.control_dt) + 8))
-        self._last_output: Any = None
 
     def step(self) -> None:
         """One control tick; a diverged run does nothing more."""
@@ -134,7 +133,6 @@ class LimsSimulation:
         measurement = Measurement(theta_m, dtheta_m, q_meas, dq_meas, raw)
         tau_m = p["tau_m"]
         out = self.controller.step(measurement, reference, tau_m)
-        self._last_output = out
         f1, f2 = plant.tensions()
         resolution = p["tension_resolution_n"]
         f1_m, f2_m = quantise(f1, resolution), quantise(f2, resolution)
@@ -150,12 +148,31 @@ class LimsSimulation:
             s.theta, s.dtheta, s.q, s.dq, f1, f2, plant.cable_torque(), hand_force, contact,
         ])
         self.delay_line.append(out.command)
-        delay_ticks = round(p.si("drive_delay_ms") / self.control_dt)
         # The drive acts on the command sent delay_ticks ago (the first one until then).
-        command = self.delay_line.popleft() if len(self.delay_line) > delay_ticks else self.delay_line[0]
+        command = self.delay_line.popleft() if len(self.delay_line) > self.delay_ticks() else self.delay_line[0]
         plant.advance(command, self.control_dt)
         self.t = plant.t
         self._check_health()
+
+    def step_many(self, n: int) -> None:
+        """n control ticks, as n calls of `step`: in one compiled call where the run allows it
+        (`sim.lims.compiled_run`), else tick by tick."""
+        from cdm_console.sim.lims import compiled_run  # imports this module
+
+        if not self.health.ok or n <= 0:
+            return
+        self._follow(self.changes.apply(self.t))
+        if compiled_run.run(self, n):
+            self._check_health()
+            return
+        for _ in range(n):
+            self.step()
+            if not self.health.ok:
+                return
+
+    def delay_ticks(self) -> int:
+        """Control periods between a command and the drive acting on it."""
+        return round(self.params.si("drive_delay_ms") / self.control_dt)
 
     def set_param(self, name: str, value: Any) -> Any:
         """Validate now, apply at the next tick; returns the validated value."""
@@ -264,19 +281,28 @@ class LimsSimulation:
         return Stick(angle, float(np.linalg.norm(dtip)), p["stick_break_n"], blocks_decreasing=theta_now >= angle,
                      stiffness_n_per_m=p["stick_stiffness"])
 
-    def _update_hand(self, t: float) -> None:
-        """The console's drag wins; otherwise the scripted hand of Experiment 4 (if any)."""
-        p, hand = self.params, self.plant.hand
+    def console_hand(self) -> np.ndarray | None:
+        """Where the console's drag pulls the tip (None when nobody drags)."""
+        return self._console_hand
+
+    def scripted_hand_active(self) -> bool:
+        """Whether the scripted hand of Experiment 4 pulls at some time."""
+        return self.params["drag_amplitude_deg"] > 0.0
+
+    def hand_target(self, t: float) -> np.ndarray | None:
+        """The hand at time t: the console's drag wins; otherwise the scripted hand of Experiment 4 (if any)."""
         if self._console_hand is not None:
-            hand.target_world_m = self._console_hand
-            return
+            return self._console_hand
+        p = self.params
         amplitude = math.radians(p["drag_amplitude_deg"])
         phase = (t - p["drag_start_s"]) / p["drag_period_s"]
         if amplitude <= 0.0 or not 0.0 <= phase <= 1.0:
-            hand.target_world_m = None
-            return
+            return None
         hand_angle = amplitude * math.sin(2.0 * math.pi * phase)
-        hand.target_world_m, _ = self.dynamics.tip_kinematics(hand_angle)
+        return self.dynamics.tip_kinematics(hand_angle)[0]
+
+    def _update_hand(self, t: float) -> None:
+        self.plant.hand.target_world_m = self.hand_target(t)
 
     def _check_health(self) -> None:
         s = self.plant.state
