@@ -20,7 +20,7 @@ from cdm_console.registry import get_kit, robot_names
 from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
-PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
+PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli", "cdm_console.studies.cli")
 
 
 def build_parser() -> argparse.ArgumentParser:

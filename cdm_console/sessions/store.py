@@ -19,7 +19,7 @@ DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "sessions"
 #: File whose presence makes a folder a session.
 META_FILE = "session.yaml"
 #: Names under the root that belong to other features (calibrations live in sessions/calibrations/).
-RESERVED_NAMES = frozenset({"calibrations"})
+RESERVED_NAMES = frozenset({"calibrations", "studies"})
 
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$")
 
@@ -36,15 +36,15 @@ def sessions_root(root: str | Path | None = None) -> Path:
     return Path(env) if env else DEFAULT_ROOT
 
 
-def validate_name(name: str) -> str:
-    """Return `name` if it is a safe session name, else raise `SessionError` saying what is allowed."""
+def validate_name(name: str, what: str = "session") -> str:
+    """Return `name` if it is a safe session (or study) name, else raise `SessionError` saying what is allowed."""
     if not _NAME_RE.match(name) or ".." in name:
         raise SessionError(
-            f"invalid session name {name!r}: use 1-64 letters, digits, '.', '_' or '-', "
+            f"invalid {what} name {name!r}: use 1-64 letters, digits, '.', '_' or '-', "
             "starting with a letter or digit (no '/', no '..')"
         )
     if name in RESERVED_NAMES:
-        raise SessionError(f"invalid session name {name!r}: reserved for {name} storage")
+        raise SessionError(f"invalid {what} name {name!r}: reserved for {name} storage")
     return name
 
 

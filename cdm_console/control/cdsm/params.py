@@ -94,6 +94,9 @@ def run_params(desc: CdsmDescription) -> list[Param]:
               live=False),
         Param("routing_error", desc.routing_error_m * 1e3, "mm", 0, 10, 0.1,
               "std of the plant's attachment-point errors (unknown to the controller)", "plant", live=False),
+        Param("routing_error_seed", desc.routing_error_seed, "", 0, 2**31 - 1, 1,
+              "seed of the plant's attachment-point errors (a Monte-Carlo draw varies it)", "plant", integer=True,
+              live=False),
         Param("capstan_mu", float(desc.routing.mu), "-", 0, 0.5, 0.01, "capstan friction coefficient (plant and model)",
               "plant", live=False),
         Param("capstan_model", "sliding", "", description="the controller's L: 'sliding' uses each cable's measured "

@@ -91,7 +91,7 @@ class CdsmSimulation:
         ticks = np.arange(round(self.duration_s / self.control_dt) + 2) * self.control_dt
         self._ref_table = [Reference(*reference.at(t)) for t in ticks]
         model = replace(desc.routing, mu=p["capstan_mu"])
-        true_routing = perturbed(model, p.si("routing_error"), desc.routing_error_seed)
+        true_routing = perturbed(model, p.si("routing_error"), p["routing_error_seed"])
         self.nominal_routing = replace(model, paid_out=p["capstan_model"] == "paid_out")
         self.pi_true = desc.paper_pi(p["joint_friction"])
         self.plant = CdsmPlant(desc, true_routing, self.pi_true, cable_stiffness=p.si("cable_stiffness"),
@@ -290,7 +290,7 @@ class CdsmSimulation:
     def metadata(self) -> dict[str, Any]:
         """Robot, controller, experiment, seed, every parameter and the sufficient gain conditions."""
         return {"robot": self.robot, "controller": self.controller_name, "experiment": self.experiment_name,
-                "calibration": "none", "seed": self.desc.routing_error_seed, "params": self.params.as_dict(),
+                "calibration": "none", "seed": self.params["routing_error_seed"], "params": self.params.as_dict(),
                 "column_units": dict(COLUMN_UNITS), "gain_conditions": gain_conditions(self)}
 
     def metrics(self) -> dict[str, Any]:

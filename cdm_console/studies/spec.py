@@ -1,0 +1,272 @@
+"""A study's declaration: the base run and its grid axes, Monte-Carlo draws or tuning problem.
+
+The spec is plain data (YAML on disk, flags on the command line). `validate_spec` checks it against
+the kit's declared parameters before anything runs: unknown names, out-of-range or empty axes, a
+budget of 0 and bad names are refused with one line saying which field and what was expected.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+import re
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from cdm_console.params import ParamError, ParamSet
+from cdm_console.registry import get_kit
+from cdm_console.sessions.store import validate_name
+
+KINDS = ("grid", "mc", "tune")
+#: Comparison operators a constraint may use.
+OPERATORS = {"<=": operator.le, ">=": operator.ge, "==": operator.eq, "<": operator.lt, ">": operator.gt}
+_CONSTRAINT_RE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_.]*)\s*(<=|>=|==|<|>)\s*(\S+)\s*$")
+
+
+class StudyError(ValueError):
+    """A study spec, name or result folder was refused; the message says which field and why."""
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """`metric OP bound`, e.g. `tau_exceed_s == 0`: what a run must meet to count as acceptable."""
+
+    metric: str
+    op: str
+    bound: float
+
+    @classmethod
+    def parse(cls, text: str) -> Constraint:
+        """Parse 'metric OP number'."""
+        match = _CONSTRAINT_RE.match(str(text))
+        try:
+            bound = float(match.group(3)) if match else math.nan
+        except ValueError:
+            bound = math.nan
+        if not match or not math.isfinite(bound):
+            raise StudyError(f"constraint {text!r}: expected METRIC OP NUMBER with OP one of {', '.join(OPERATORS)}")
+        return cls(match.group(1), match.group(2), bound)
+
+    def holds(self, metrics: dict[str, Any]) -> bool:
+        """Whether the run's metrics meet the constraint (a missing or non-numeric metric does not)."""
+        return self.violation(metrics) == 0.0
+
+    def violation(self, metrics: dict[str, Any]) -> float:
+        """0 where the constraint holds, else how far the metric is from its bound (inf if missing)."""
+        value = metrics.get(self.metric)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            return math.inf
+        if OPERATORS[self.op](value, self.bound):
+            return 0.0
+        return max(abs(value - self.bound), 1e-12)
+
+    def __str__(self) -> str:
+        return f"{self.metric} {self.op} {self.bound:g}"
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One grid axis: a declared parameter and the values it takes (declared unit)."""
+
+    name: str
+    values: tuple[Any, ...]
+
+
+@dataclass(frozen=True)
+class Tuning:
+    """Minimise the study's objective over `gains` (name -> (low, high)) within `budget` runs."""
+
+    gains: dict[str, tuple[float, float]]
+    budget: int
+    batch: int = 8
+    """Runs asked of the optimiser at a time; fixed by the spec (not the worker count) so results repeat."""
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """Everything that decides a study's rows."""
+
+    name: str
+    kind: str
+    robot: str
+    experiment: str
+    controller: str
+    calibration: str = "none"
+    base: dict[str, Any] = field(default_factory=dict)
+    axes: tuple[Axis, ...] = ()
+    draws: int = 0
+    seed: int = 0
+    tuning: Tuning | None = None
+    constraints: tuple[Constraint, ...] = ()
+    objective: str = ""
+    """Metric to minimise (tuning) or rank by (best cell); empty: the run's first metric."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for spec.yaml."""
+        data = asdict(self)
+        data["axes"] = {a.name: list(a.values) for a in self.axes}
+        data["constraints"] = [str(c) for c in self.constraints]
+        if self.tuning is not None:
+            data["tuning"]["gains"] = {k: list(v) for k, v in self.tuning.gains.items()}
+        return data
+
+
+def parse_axis(text: str, where: str = "--vary") -> tuple[str, list[Any]]:
+    """`NAME=START:STOP:COUNT` (linspace), `NAME=log:START:STOP:COUNT` (logspace) or `NAME=V1,V2,...`."""
+    name, sep, body = str(text).partition("=")
+    if not sep or not name.strip():
+        raise StudyError(f"{where} {text!r}: expected NAME=START:STOP:COUNT, NAME=log:START:STOP:COUNT or NAME=V1,V2")
+    return name.strip(), axis_values(body.strip(), f"{where} {name.strip()}")
+
+
+def axis_values(body: str | list[Any], where: str) -> list[Any]:
+    """The values an axis description stands for (YAML lists are taken as they are)."""
+    if isinstance(body, list):
+        values = list(body)
+    elif ":" in body:
+        parts = body.split(":")
+        spacing = np.linspace
+        if parts[0] == "log":
+            spacing, parts = np.logspace, parts[1:]
+        try:
+            start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+            if len(parts) != 3:
+                raise ValueError
+        except (ValueError, IndexError):
+            raise StudyError(f"{where}: {body!r} is not START:STOP:COUNT") from None
+        if spacing is np.logspace:
+            if start <= 0 or stop <= 0:
+                raise StudyError(f"{where}: log:{parts[0]}:{parts[1]} needs positive ends")
+            start, stop = math.log10(start), math.log10(stop)
+        values = [float(v) for v in spacing(start, stop, count)] if count > 0 else []
+    else:
+        values = [v.strip() for v in body.split(",") if v.strip()]
+    if not values:
+        raise StudyError(f"{where}: empty range (no values)")
+    return values
+
+
+def check_name(name: str) -> str:
+    """A study name that is a safe folder name, else StudyError."""
+    try:
+        return validate_name(name, "study")
+    except ValueError as exc:
+        raise StudyError(str(exc)) from None
+
+
+def declared_set(spec: StudySpec) -> ParamSet:
+    """The base run's parameters (defaults plus the spec's `base` values, validated)."""
+    kit = get_kit(spec.robot)
+    params = ParamSet.of(kit.declared_params(spec.experiment, spec.controller))
+    for name, value in spec.base.items():
+        _checked(params, name, value, f"base.{name}")
+    return params
+
+
+def _checked(params: ParamSet, name: str, value: Any, where: str) -> Any:
+    try:
+        return params.checked(name, value)
+    except ParamError as exc:
+        raise StudyError(f"{where}: {exc}") from None
+
+
+def validated(spec: StudySpec) -> StudySpec:
+    """The spec with axis values and base values parsed and checked; StudyError on the first problem."""
+    check_name(spec.name)
+    if spec.kind not in KINDS:
+        raise StudyError(f"kind: {spec.kind!r} is not one of {', '.join(KINDS)}")
+    params = declared_set(spec)
+    base = {name: _checked(params, name, value, f"base.{name}") for name, value in spec.base.items()}
+    axes = []
+    if spec.kind == "grid":
+        if not 1 <= len(spec.axes) <= 3:
+            raise StudyError(f"axes: a grid varies 1 to 3 parameters, got {len(spec.axes)}")
+        for axis in spec.axes:
+            values = tuple(_checked(params, axis.name, v, f"axes.{axis.name}") for v in axis.values)
+            if not values:
+                raise StudyError(f"axes.{axis.name}: empty range (no values)")
+            if len(set(values)) != len(values):
+                raise StudyError(f"axes.{axis.name}: repeated values {list(values)}")
+            axes.append(Axis(axis.name, values))
+        if len({a.name for a in axes}) != len(axes):
+            raise StudyError("axes: a parameter is varied twice")
+    if spec.kind == "mc" and spec.draws < 1:
+        raise StudyError(f"draws: expected at least 1 draw, got {spec.draws}")
+    if spec.kind == "tune":
+        if not spec.objective:
+            raise StudyError("objective: a tuning study needs a metric to minimise (--objective NAME)")
+        _check_tuning(spec.tuning, params)
+    return StudySpec(**{**spec.__dict__, "base": base, "axes": tuple(axes)})
+
+
+def _check_tuning(tuning: Tuning | None, params: ParamSet) -> None:
+    if tuning is None:
+        raise StudyError("tuning: a tuning study needs gains and a budget")
+    if tuning.budget < 1:
+        raise StudyError(f"budget: expected at least 1 run, got {tuning.budget}")
+    if tuning.batch < 1:
+        raise StudyError(f"batch: expected at least 1 run per batch, got {tuning.batch}")
+    if not tuning.gains:
+        raise StudyError("gains: name at least one gain to tune (NAME=LOW:HIGH)")
+    for name, (low, high) in tuning.gains.items():
+        try:
+            decl = params.declaration(name)
+        except ParamError as exc:
+            raise StudyError(f"gains.{name}: {exc}") from None
+        if decl.kind != "float":
+            raise StudyError(f"gains.{name}: only real-valued parameters can be tuned (it is {decl.kind})")
+        _checked(params, name, low, f"gains.{name}")
+        _checked(params, name, high, f"gains.{name}")
+        if not low < high:
+            raise StudyError(f"gains.{name}: empty range {low:g}:{high:g} (expected LOW < HIGH)")
+
+
+def parse_gain(text: str) -> tuple[str, tuple[float, float]]:
+    """`NAME=LOW:HIGH` of a tuned gain."""
+    name, sep, body = str(text).partition("=")
+    parts = body.split(":")
+    try:
+        if not sep or len(parts) != 2 or not name.strip():
+            raise ValueError
+        return name.strip(), (float(parts[0]), float(parts[1]))
+    except ValueError:
+        raise StudyError(f"--gain {text!r}: expected NAME=LOW:HIGH") from None
+
+
+def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
+    """A spec from YAML data (not yet validated against the kit)."""
+    if not isinstance(data, dict):
+        raise StudyError(f"{where}: expected a mapping of study fields")
+    known = {"name", "kind", "robot", "experiment", "controller", "calibration", "base", "axes", "draws", "seed",
+             "tuning", "constraints", "objective"}
+    unknown = sorted(set(data) - known)
+    if unknown:
+        raise StudyError(f"{where}: unknown field {unknown[0]!r}; allowed: {', '.join(sorted(known))}")
+    for required in ("name", "kind", "robot"):
+        if required not in data:
+            raise StudyError(f"{where}: missing field {required!r}")
+    try:
+        kit = get_kit(str(data["robot"]))
+    except ValueError as exc:
+        raise StudyError(f"{where}: robot: {exc}") from None
+    axes = tuple(Axis(str(k), tuple(axis_values(v if isinstance(v, list) else str(v), f"{where}: axes.{k}")))
+                 for k, v in (data.get("axes") or {}).items())
+    tuning = data.get("tuning")
+    if tuning is not None:
+        try:
+            tuning = Tuning(gains={str(k): (float(v[0]), float(v[1])) for k, v in tuning["gains"].items()},
+                            budget=int(tuning["budget"]), batch=int(tuning.get("batch", 8)))
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError):
+            raise StudyError(f"{where}: tuning: expected gains {{NAME: [LOW, HIGH]}}, budget "
+                             "and optionally batch") from None
+    return StudySpec(
+        name=str(data["name"]), kind=str(data["kind"]), robot=kit.name,
+        experiment=str(data.get("experiment") or kit.default_experiment),
+        controller=str(data.get("controller") or kit.default_controller),
+        calibration=str(data.get("calibration", "none")), base=dict(data.get("base") or {}), axes=axes,
+        draws=int(data.get("draws", 0)), seed=int(data.get("seed", 0)), tuning=tuning,
+        constraints=tuple(Constraint.parse(c) for c in data.get("constraints") or ()),
+        objective=str(data.get("objective") or ""),
+    )
