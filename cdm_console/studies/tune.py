@@ -5,19 +5,19 @@ natively (a run's constraint violations steer it away, infeasible runs never cou
 asks for a batch of points at a time so the batch runs in parallel on the cluster. The batch size
 is fixed by the spec and results are told in run order, so the sequence of points depends only
 on the spec and its seed, never on the number of workers. Resuming replays the asks: finished
-runs are told from their stored rows and only the missing ones run.
+runs are told from their stored rows and only the missing ones run. Run 0 is the base run's
+own gains (the paper's, from the robot file) where they lie in the tuned ranges.
 """
 
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Callable
 from typing import Any
 
 import optuna
 
-from cdm_console.studies.spec import StudySpec
+from cdm_console.studies.spec import StudySpec, declared_set
 
 #: Runs a list of (run, values) on the cluster; their rows land in the rows dict passed to `tune`.
 BatchRunner = Callable[[list[tuple[int, dict[str, Any]]]], Any]
@@ -27,12 +27,13 @@ def tune(spec: StudySpec, run_batch: BatchRunner, rows: dict[int, dict[str, Any]
     """Run the tuning study to its budget; returns the Optuna study (its trials mirror the rows)."""
     assert spec.tuning is not None
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        sampler = optuna.samplers.TPESampler(seed=spec.seed, constraints_func=_violations)
-    study = optuna.create_study(direction="minimize", sampler=sampler)
+    study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=spec.seed))
     distributions = {name: optuna.distributions.FloatDistribution(low, high)
                      for name, (low, high) in spec.tuning.gains.items()}
+    defaults = {**declared_set(spec).as_dict(), **spec.base}
+    reference = {name: defaults[name] for name in distributions}
+    if all(low <= reference[name] <= high for name, (low, high) in spec.tuning.gains.items()):
+        study.enqueue_trial(reference)  # run 0: the base run's (the paper's) gains, the mark to beat
     done = 0
     while done < spec.tuning.budget:
         trials = [study.ask(distributions) for _ in range(min(spec.tuning.batch, spec.tuning.budget - done))]
@@ -63,9 +64,6 @@ def _tell(study: optuna.Study, trial: optuna.Trial, row: dict[str, Any], spec: S
     if not math.isfinite(value):
         study.tell(trial, state=optuna.trial.TrialState.FAIL)
         return
-    trial.set_user_attr("violations", [min(v, 1e300) for v in violations(spec, row)])
+    for constraint, violation in zip(spec.constraints, violations(spec, row), strict=True):
+        trial.set_constraint(str(constraint), min(violation, 1e300))
     study.tell(trial, value)
-
-
-def _violations(trial: optuna.trial.FrozenTrial) -> list[float]:
-    return trial.user_attrs.get("violations", [])
