@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from cdm_console.control.cdsm.params import CONTROLLERS, declared
-from cdm_console.model.cdsm.description import CdsmDescription, load_description
+from cdm_console.model.cdsm.description import ROBOT_DIR, CdsmDescription, load_description
 from cdm_console.params import Param, require_choice
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
 
@@ -22,9 +23,19 @@ class CdsmKit:
     default_controller = "theorem1"
     default_experiment = "charging"
 
+    def __init__(self, robot_file: Path | None = None) -> None:
+        self.robot_file = robot_file or ROBOT_DIR / "robot.yaml"
+
+    def with_robot_file(self, robot_file: Path) -> CdsmKit:
+        """The same kit reading another robot file (validated now)."""
+        kit = CdsmKit(Path(robot_file))
+        _ = kit.description
+        return kit
+
     @property
     def description(self) -> CdsmDescription:
-        return load_description()
+        """The validated robot file (read once per path and process)."""
+        return load_description(self.robot_file)
 
     def _check(self, experiment: str, controller: str) -> None:
         require_choice("experiment", experiment, EXPERIMENTS)
@@ -41,7 +52,7 @@ class CdsmKit:
         self._check(experiment, controller)
         if calibration != "none":
             raise ValueError(f"cdsm_3dof has no calibration; got {calibration!r}")
-        return CdsmSimulation(controller, overrides)
+        return CdsmSimulation(controller, overrides, self.description)
 
     def variants(self, experiment: str) -> list[dict[str, Any]]:
         """One run per controller; the paper varies nothing else."""

@@ -16,7 +16,7 @@ from cdm_console.model.lims.description import LimsDescription, load_lims_descri
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.registry import ROBOTS_DIR
-from cdm_console.sim.lims.params import RIG_PARAMS
+from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
 CONTROLLERS = {
@@ -73,7 +73,7 @@ class LimsKit:
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
         require_choice("controller", controller, CONTROLLERS)
-        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
+        declared = {p.name: p for p in (*rig_params(self.description), *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
         entry = self.experiment(experiment)
         preset = self.description.controller_presets.get(controller, {}).get("values", {})
         variants = entry.get("variants") or [{}]

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from functools import cached_property
+from pathlib import Path
 from typing import Any
 
-from cdm_console.model.zylon.description import ZylonDescription, load_description
+from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description
 from cdm_console.params import Param, ParamSet, require_choice
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
@@ -24,10 +25,19 @@ class ZylonKit:
     default_controller = "full_state"
     default_experiment = "random_steps"
 
+    def __init__(self, robot_file: Path | None = None) -> None:
+        self.robot_file = robot_file or ROBOT_DIR / "robot.yaml"
+
+    def with_robot_file(self, robot_file: Path) -> ZylonKit:
+        """The same kit reading another robot file (validated now)."""
+        kit = ZylonKit(Path(robot_file))
+        _ = kit.description
+        return kit
+
     @cached_property
     def description(self) -> ZylonDescription:
         """The validated robot.yaml."""
-        return load_description()
+        return load_description(self.robot_file)
 
     @property
     def title(self) -> str:

@@ -1,5 +1,5 @@
 # 3-DOF six-cable serial manipulator (CDSM) for EV charging — Lou, Lin, Quan, Wei, Di, paper 001
-# (shared/seeds/001_*.txt). Every number: {value, unit, source}; sources starting with
+# Every number: {value, unit, source}; sources starting with
 # "assumption:" are our choices where the paper gives nothing, with the reason.
 # The URDF next to this file is generated from it (python -m cdm_console.model.cdsm.urdf);
 # a test fails if the two drift apart. SI internally; mm and deg only at this edge.

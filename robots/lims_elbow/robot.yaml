@@ -1,7 +1,8 @@
-# LIMS elbow cable-driven mechanism — Liang, Gao et al., paper 000 (shared/seeds/000_*.txt).
+# LIMS elbow cable-driven mechanism — Liang, Gao et al., paper 000.
 # Every physical number carries its unit and its source. Units are converted to SI on load.
-# `plant_truth` is read by the simulated plant only; controllers see `nominal`, measurements
-# and (optionally) a saved calibration.
+# `plant_truth` (with `cables`) is read by the simulated plant only: the declared plant-truth
+# parameters take their defaults from here; controllers see `nominal`, measurements and
+# (optionally) a saved calibration.
 name: lims_elbow
 title: LIMS elbow (paper 000)
 urdf: lims_elbow.urdf
@@ -24,8 +25,7 @@ cables:
   slack_limit: {value: 10, unit: N, source: "Sec. IV: F_0, below which slack is not tolerated (monitored, not a force law)"}
 
 actuator:
-  drum_inertia: {value: 0.00015, unit: "kg·m²", source: "Sec. IV: J_rho (motor + 21:1 gear, at the drum)"}
-  gear_ratio: {value: 21, unit: "-", source: "Sec. IV: Maxon RE35 with 21:1 reducer"}
+  drum_inertia: {value: 0.00015, unit: "kg·m²", source: "Sec. IV: J_rho (Maxon RE35 motor + 21:1 gear, at the drum)"}
 
 sensors:
   joint_encoder_bits: {value: 24, unit: bit, source: "Sec. IV: JinGang MPT encoder, 24-bit per turn"}
@@ -45,9 +45,9 @@ nominal:
 
 plant_truth:
   damping: {value: 0.02, unit: "N·m·s/rad", source: "assumption: B_0 is not given; small viscous joint friction"}
-  true_fkin_scale: {value: 0.002, unit: "-", source: "issue 2: true f_kin = ideal x (1 + 0.2 %)"}
-  true_fkin_offset: {value: 0.05, unit: mm, source: "issue 2: constant cable-length offset"}
-  true_fkin_ripple: {value: 0.02, unit: mm, source: "issue 2: amplitude of a 3-theta ripple in cable length"}
+  true_fkin_scale: {value: 0.002, unit: "-", source: "assumption: the real f_kin differs from the ideal one (Sec. III-C calibrates it); a 0.2 % scale error"}
+  true_fkin_offset: {value: 0.05, unit: mm, source: "assumption: constant cable-length offset of the real f_kin"}
+  true_fkin_ripple: {value: 0.02, unit: mm, source: "assumption: amplitude of a 3-theta ripple in the real f_kin's cable length"}
   motor_offset: {value: 0.37, unit: rad, source: "assumption: raw motor encoder reading at the true zero (unknown to controllers)"}
 
 # Controller presets: names and units are those of the declared parameters

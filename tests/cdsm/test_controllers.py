@@ -65,7 +65,7 @@ def _closed_loop(desc, theorem: int, gains: dict, scale: float) -> tuple[float, 
     Ideal torques at 0.2 ms, close to continuous time: the boundary-layer gain rho/eps1 of Table 3 is
     too high for a 1 ms loop on the bare link inertias (it chatters), the point the robot.yaml note makes.
     """
-    model = build_model()
+    model = build_model(desc)
     data = model.createData()
     law = _law(desc, theorem, gains, scale)
     q_d = np.array([-2.4, 1.7, 0.8])
@@ -132,7 +132,7 @@ def _internal_force_step(desc, cable_damping: float) -> tuple[list[float], float
     """Max tension error per tick over 6 s, and the arm's drift, when the desired tensions move
     along ker(J) (the arm should stay) under the tension loop of Theorem 3 alone."""
     sim = CdsmSimulation("theorem1")
-    plant = CdsmPlant(replace(desc, cable_damping=cable_damping), sim.plant.routing, sim.pi_true,
+    plant = CdsmPlant(replace(desc, cable_damping=cable_damping), sim.plant.routing, sim.plant.friction,
                       cable_stiffness=1e5, plant_step_s=1e-3)
     q0 = sim.plant.state.q.copy()
     jac = plant.routing.evaluate(q0, np.zeros(3), desc.arm.lengths_m).jacobian

@@ -7,12 +7,12 @@ import pinocchio as pin
 import pytest
 
 from cdm_console.model.cdsm.dynamics import build_model
-from cdm_console.model.cdsm.regressor import forward_dynamics, regressor
+from cdm_console.model.cdsm.regressor import regressor
 
 
 @pytest.fixture(scope="module")
-def model():
-    return build_model()
+def model(desc):
+    return build_model(desc)
 
 
 def test_regressor_times_pi_equals_pinocchio_rnea(desc, model) -> None:
@@ -39,15 +39,6 @@ def test_slotine_li_c_makes_mdot_minus_2c_skew(desc, model) -> None:
         assert np.allclose(c @ qd + gravity, pin.rnea(model, data, q, qd, zero), atol=1e-10)
 
 
-def test_forward_dynamics_equals_pinocchio_aba(desc, model) -> None:
-    data, pi, lengths = model.createData(), desc.paper_pi(0.5), np.array(desc.arm.lengths_m)
-    rng = np.random.default_rng(7)
-    for _ in range(50):
-        q, qd, tau = rng.normal(size=(3, 3)) * (np.pi, 2.0, 30.0)
-        expected = pin.aba(model, data, q, qd, tau - 0.5 * qd)
-        assert np.allclose(forward_dynamics(lengths, pi, q, qd, tau), expected, atol=1e-9)
-
-
 def test_pi_holds_table_2_in_the_papers_order(desc) -> None:
     pi = desc.paper_pi(0.5)
     masses, com_x, com_z, inertia = (5.0581, 4.7451, 3.4377), (0.069546, -0.073136, 0.055926), \
@@ -58,3 +49,34 @@ def test_pi_holds_table_2_in_the_papers_order(desc) -> None:
         assert pi[4 * k + 2] == pytest.approx(masses[k] * com_x[k])  # pi_3 = m_1 r_x
         assert pi[4 * k + 3] == pytest.approx(inertia[k] + masses[k] * (com_z[k] ** 2 + com_x[k] ** 2))
     assert pi[12] == 0.5
+
+
+def test_a_plant_step_takes_its_acceleration_from_pinocchio_aba(desc) -> None:
+    """One semi-implicit Euler step: dv/dt = aba(q, v, J tau0 - F v) with tau0 from the cables' stretch."""
+    from cdm_console.sim.cdsm.plant import CdsmPlant
+    from cdm_console.sim.cdsm.plant_kernel import input_tensions
+
+    plant = CdsmPlant(desc, desc.routing, 0.5, cable_stiffness=1e5, plant_step_s=1e-3)
+    q0 = np.array([-2.4, 1.7, 0.8])
+    plant.reset(q0, np.full(6, 300.0))
+    plant.state.v[:] = (0.2, -0.1, 0.3)
+    q, v, x, xd = (a.copy() for a in (plant.state.q, plant.state.v, plant.state.x, plant.state.xd))
+    cables = desc.routing.evaluate(q, v, desc.arm.lengths_m)
+    tension = input_tensions(cables.cable_lengths_m + x - plant.free_length, cables.cable_rates_m_s + xd,
+                             plant.k, plant.c)
+    expected = pin.aba(plant.model, plant.model.createData(), q, v, cables.jacobian @ tension - 0.5 * v)
+    plant.advance(np.zeros(6), 1e-3)
+    assert np.allclose((plant.state.v - v) / 1e-3, expected, rtol=1e-12, atol=1e-9)
+
+
+def test_a_urdf_that_disagrees_with_the_robot_file_is_refused(tmp_path) -> None:
+    import shutil
+
+    from cdm_console.model.cdsm.description import ROBOT_DIR, load_description
+    from cdm_console.model.robot_file import RobotFileError
+
+    shutil.copytree(ROBOT_DIR, tmp_path / "robot")
+    path = tmp_path / "robot" / "robot.yaml"
+    path.write_text(path.read_text(encoding="utf-8").replace("5.0581", "5.5"), encoding="utf-8")
+    with pytest.raises(RobotFileError, match=r"robot\.yaml: links\.link1: mass = 5\.5 .* disagrees with the URDF"):
+        build_model(load_description(path))

@@ -5,9 +5,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pinocchio as pin
 
 from cdm_console.control.cdsm.distribution import TensionDistributor
-from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, regressor
 from cdm_console.sim.cdsm.plant import CdsmPlant
 from cdm_console.sim.cdsm.plant_kernel import input_tensions
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
@@ -23,7 +23,7 @@ def _plant(desc, *, mu=0.2, damping=True, friction=0.5, step=1e-3):
     # the arm swings on its six elastic cables about a stable equilibrium
     d = desc if damping else replace(desc, cable_damping=0.0,
                                      actuator=replace(desc.actuator, slider_damping=0.0, slider_mass_kg=1e9))
-    return CdsmPlant(d, replace(desc.routing, mu=mu), desc.paper_pi(friction), cable_stiffness=1e5,
+    return CdsmPlant(d, replace(desc.routing, mu=mu), friction, cable_stiffness=1e5,
                      plant_step_s=step)
 
 
@@ -34,29 +34,15 @@ def _held(plant, q):
 
 
 def _energy(plant) -> float:
-    """Kinetic energy of arm and sliders plus gravity and cable-spring energy."""
-    s, pi, lengths = plant.state, plant.pi, plant.desc.arm.lengths_m
-    zero = np.zeros(3)
-    gravity_col = regressor(np.array(lengths), s.q, zero, zero, zero)  # g(q) = dV/dq, linear in pi
-    mass = np.column_stack([regressor(np.array(lengths), s.q, zero, zero, e) @ pi - gravity_col @ pi
-                            for e in np.eye(3)])
+    """Kinetic energy of arm and sliders plus gravity and cable-spring energy (arm terms from Pinocchio)."""
+    s, lengths = plant.state, plant.desc.arm.lengths_m
+    mass = pin.crba(plant.model, plant.data, s.q)
+    mass = np.triu(mass) + np.triu(mass, 1).T
     cables = plant.routing.evaluate(s.q, s.v, lengths)
     stretch = cables.cable_lengths_m + s.x - plant.free_length
-    potential = _potential(plant, s.q)
+    potential = pin.computePotentialEnergy(plant.model, plant.data, s.q)
     taut = np.maximum(stretch, 0.0)  # a slack cable stores nothing
     return 0.5 * s.v @ mass @ s.v + 0.5 * plant.mass * s.xd @ s.xd + 0.5 * plant.k * taut @ taut + potential
-
-
-def _potential(plant, q) -> float:
-    """Gravity energy sum m g y_CoM of the three links (world y up)."""
-    lengths, pi = plant.desc.arm.lengths_m, plant.pi
-    s = np.cumsum(q)
-    y, energy = 0.0, 0.0
-    for k in range(3):
-        y += lengths[k] * np.sin(s[k])
-        m, ma, mb = pi[4 * k : 4 * k + 3]
-        energy += GRAVITY_M_S2 * (m * y + ma * np.sin(s[k]) + mb * np.cos(s[k]))
-    return energy
 
 
 def test_arm_held_by_its_equilibrium_tensions_stays_put(desc) -> None:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -25,13 +26,13 @@ class ChargingPath:
 
     centre_m: tuple[float, float]
     """Centre of the arc in the world frame."""
-    radius_m: float = 1.012
-    central_angle_rad: float = 0.5393
-    phi0_rad: float = -0.6109
-    phi1_rad: float = 0.5271
-    arc_duration_s: float = 5.0
-    line_length_m: float = 0.10
-    line_duration_s: float = 3.0
+    radius_m: float
+    central_angle_rad: float
+    phi0_rad: float
+    phi1_rad: float
+    arc_duration_s: float
+    line_length_m: float
+    line_duration_s: float
     line_blend_fraction: float = 1.0 / 3.0
     """Share of the line's duration spent accelerating (and again decelerating)."""
 
@@ -47,15 +48,20 @@ class ChargingPath:
         gamma0 = self.phi1_rad - self.central_angle_rad
         angle = math.atan2(rel[0], -rel[1]) - gamma0
         angle = (angle + math.pi) % (2 * math.pi) - math.pi
-        p0, p1 = self._arc(0.0)[0][:2], self._arc(self.arc_duration_s)[0][:2]
+        p0, p1, direction = self._ends
         if 0.0 <= angle <= self.central_angle_rad:
             arc = abs(float(np.hypot(*rel)) - self.radius_m)
         else:
             arc = min(float(np.hypot(*(point - p0))), float(np.hypot(*(point - p1))))
-        direction = np.array([math.cos(self.phi1_rad), math.sin(self.phi1_rad)])
         along = min(max(float((point - p1) @ direction), 0.0), self.line_length_m)
         line = float(np.hypot(*(point - p1 - along * direction)))
         return min(arc, line)
+
+    @cached_property
+    def _ends(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """P0, P1 and the line's direction (fixed for the path; `distance_m` runs every tick)."""
+        p0, p1 = self._arc(0.0)[0][:2], self._arc(self.arc_duration_s)[0][:2]
+        return p0, p1, np.array([math.cos(self.phi1_rad), math.sin(self.phi1_rad)])
 
     def pose(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(pose, velocity, acceleration) of (x, y, phi) at time t (held at the ends)."""

@@ -69,6 +69,10 @@ class CdsmDescription:
     routing_error_seed: int
     path: dict[str, float]
     presets: dict[str, dict[str, Any]]
+    file: Path
+    """The robot file this was loaded from."""
+    urdf_path: Path
+    """The URDF named by the file (next to it); the plant's Pinocchio model is built from it."""
 
     def paper_pi(self, friction: float) -> np.ndarray:
         """pi (A5) of these links with joint viscous friction `friction`."""
@@ -206,4 +210,6 @@ def load_description(path: Path = ROBOT_DIR / "robot.yaml") -> CdsmDescription:
         routing_error_seed=int(data["plant_truth"]["routing_error_seed"]),
         path=data["path"],
         presets=data["controllers"],
+        file=path,
+        urdf_path=path.parent / data["urdf"],
     )

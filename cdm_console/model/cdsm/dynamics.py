@@ -1,22 +1,56 @@
-"""Rigid-body dynamics of the arm with Pinocchio, built from the generated URDF.
+"""Rigid-body dynamics of the arm with Pinocchio, built from the URDF the robot file names.
 
-The plant integrates with `aba`; the controller never sees this model (it uses the paper's
-regressor with its own estimate of pi).
+The plant integrates with `aba` on this model at every plant step; the controllers never see it
+(they use the paper's regressor with their own estimate of pi). The URDF is generated from the
+robot file (urdf.py); `build_model` refuses one whose links disagree with the file.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pinocchio as pin
 
-from cdm_console.model.cdsm.description import ROBOT_DIR
-from cdm_console.model.cdsm.regressor import GRAVITY_M_S2
+from cdm_console.model.cdsm.description import CdsmDescription
+from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, N_PARAMS
+from cdm_console.model.robot_file import RobotFileError
+
+URDF_TOLERANCE = 1e-5
+"""Relative agreement required between URDF and robot file (the URDF keeps 6 significant digits)."""
 
 
-def build_model(urdf_path: Path = ROBOT_DIR / "cdsm_3dof.urdf") -> pin.Model:
+def build_model(desc: CdsmDescription) -> pin.Model:
     """Pinocchio model of the three links, arm in the world's x-z plane, gravity -z."""
-    model = pin.buildModelFromXML(urdf_path.read_text(encoding="utf-8"))
+    if not desc.urdf_path.is_file():
+        raise RobotFileError(f"{desc.file}: urdf: file {desc.urdf_path} not found")
+    model = pin.buildModelFromXML(desc.urdf_path.read_text(encoding="utf-8"))
     model.gravity.linear = np.array([0.0, 0.0, -GRAVITY_M_S2])
+    _check_urdf_matches(desc, model)
     return model
+
+
+def link_parameters(model: pin.Model, lengths_m: tuple[float, ...], friction: float) -> np.ndarray:
+    """pi of (A5) read from the Pinocchio model: per link m, m a, m b, I + m (a^2 + b^2), then F.
+
+    (a, b) is the CoM seen from the link's distal frame O_k (a along the link, b across it, the
+    URDF's x and z), I the inertia about the CoM around the joint axis (the URDF's yy).
+    """
+    pi = np.empty(N_PARAMS)
+    for k in range(3):
+        inertia = model.inertias[k + 1]
+        m = inertia.mass
+        a, b = inertia.lever[0] - lengths_m[k], inertia.lever[2]
+        pi[4 * k: 4 * k + 4] = (m, m * a, m * b, inertia.inertia[1, 1] + m * (a * a + b * b))
+    pi[12] = friction
+    return pi
+
+
+def _check_urdf_matches(desc: CdsmDescription, model: pin.Model) -> None:
+    """The URDF and robot.yaml must agree on every link: one truth, written twice for two readers."""
+    expected = desc.paper_pi(0.0)
+    found = link_parameters(model, desc.arm.lengths_m, 0.0)
+    names = ("mass", "mass * com_z", "mass * com_x", "inertia_yy + mass * |com|^2")
+    for i in range(12):
+        if abs(found[i] - expected[i]) > URDF_TOLERANCE * max(1.0, abs(expected[i])):
+            raise RobotFileError(
+                f"{desc.file}: links.link{i // 4 + 1}: {names[i % 4]} = {expected[i]:g} (SI) disagrees with the URDF "
+                f"{desc.urdf_path.name} ({found[i]:g}); regenerate it with python -m cdm_console.model.cdsm.urdf")

@@ -6,8 +6,8 @@ link (the paper's z) and b across it (the paper's x), and I_k the inertia about 
 Phi(q, qd, qd_r, qdd_r) pi = M(q) qdd_r + C(q, qd) qd_r + g(q) + F qd_r, with the C that makes
 M_dot - 2C skew-symmetric (Property 3): C = sum_k m_k Jc_k^T Jc_k_dot over the link CoMs.
 The appendix's closed-form entries are garbled in the text, so Phi is derived here from the same
-parameterisation and checked against Pinocchio's rnea (tests). Compiled with numba because the
-plant's forward dynamics use it at every integration step.
+parameterisation and checked against Pinocchio's rnea (tests). Only the controllers use it (the
+plant runs Pinocchio's aba); compiled with numba because they evaluate it every control tick.
 """
 
 from __future__ import annotations
@@ -78,17 +78,3 @@ def regressor(lengths_m, q, qd, qd_r, qdd_r):  # pragma: no cover - compiled
     for i in range(3):
         phi[i, 12] = qd_r[i]
     return phi
-
-
-@njit(cache=True)
-def forward_dynamics(lengths_m, pi, q, qd, torque):  # pragma: no cover - compiled
-    """q_ddot from M(q) q_ddot + C(q, qd) qd + g(q) + F qd = torque, with M and the bias from Phi."""
-    zero = np.zeros(3)
-    bias = regressor(lengths_m, q, qd, qd, zero) @ pi
-    gravity = regressor(lengths_m, q, zero, zero, zero) @ pi
-    mass = np.empty((3, 3))
-    for j in range(3):
-        unit = np.zeros(3)
-        unit[j] = 1.0
-        mass[:, j] = regressor(lengths_m, q, zero, zero, unit) @ pi - gravity
-    return np.linalg.solve(mass, torque - bias)

@@ -36,7 +36,6 @@ SCHEMA = {
     },
     "actuator": {
         "drum_inertia": Quantity("inertia"),
-        "gear_ratio": Quantity("ratio"),
     },
     "sensors": {
         "joint_encoder_bits": Quantity("count"),

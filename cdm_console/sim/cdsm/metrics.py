@@ -1,4 +1,4 @@
-"""Metrics of a recorded charging run (the names of issue 6, used by `cdm-console run --json`)."""
+"""Metrics of a recorded charging run (the names `cdm-console run --json` prints and the claims ledger reads)."""
 
 from __future__ import annotations
 

@@ -3,12 +3,13 @@
 State: joint angles q and rates, slider positions x (reel-in positive, x = D * motor angle) and
 rates. Each cable is inextensible along its route and elastic at its input side (rope plus load
 cell lumped): input tension tau0 = max(0, k*delta + c*delta_dot), delta = l(q) + x - l_free.
-Segment tensions follow by capstan friction (routing.py), the joint torque is J tau0 - F q_dot
-(F inside pi, the rigid-body part from the regressor, which equals Pinocchio's aba: tested),
-and each slider obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot + C_T x_dot),
-read with x positive where the cable is reeled in (the paper's minus sign is its direction
-convention; with it the slider terms would add energy). Integrated with semi-implicit Euler in
-plant_kernel.py.
+Segment tensions follow by capstan friction (routing.py), the generalised joint force is
+J tau0 + external - F q_dot, and the joint accelerations are Pinocchio's `aba` on the model built
+from the URDF, at every plant step (the regressor of model/cdsm/regressor.py belongs to the
+controllers). Each slider obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot
++ C_T x_dot), read with x positive where the cable is reeled in (the paper's minus sign is its
+direction convention; with it the slider terms would add energy). Semi-implicit Euler; the cable
+forces and the update are compiled (plant_kernel.py).
 """
 
 from __future__ import annotations
@@ -16,11 +17,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
-from cdm_console.model.cdsm.regressor import regressor
+from cdm_console.model.cdsm.dynamics import build_model, link_parameters
 from cdm_console.model.cdsm.routing import CableRouting, CableState
-from cdm_console.sim.cdsm.plant_kernel import integrate
+from cdm_console.sim.cdsm.plant_kernel import cable_forces, euler_update
 
 
 @dataclass
@@ -36,11 +38,13 @@ class PlantState:
 class CdsmPlant:
     """Advance the true robot under six motor torques."""
 
-    def __init__(self, desc: CdsmDescription, routing: CableRouting, pi_true: np.ndarray, *,
+    def __init__(self, desc: CdsmDescription, routing: CableRouting, joint_friction: float, *,
                  cable_stiffness: float, plant_step_s: float) -> None:
         self.desc = desc
         self.routing = routing
-        self.pi = pi_true
+        self.model = build_model(desc)
+        self.data = self.model.createData()
+        self.friction = joint_friction
         self.lengths = np.array(desc.arm.lengths_m)
         self.k = cable_stiffness
         self.c = desc.cable_damping
@@ -55,10 +59,14 @@ class CdsmPlant:
         self.cables: CableState = routing.evaluate(np.zeros(3), np.zeros(3), desc.arm.lengths_m)
         self.external_torque = np.zeros(3)
 
+    @property
+    def pi(self) -> np.ndarray:
+        """The true dynamic parameters pi (A5), read from the plant's Pinocchio model and friction."""
+        return link_parameters(self.model, self.desc.arm.lengths_m, self.friction)
+
     def gravity(self, q: np.ndarray) -> np.ndarray:
-        """g(q), the joint torques that hold the arm against gravity."""
-        zero = np.zeros(3)
-        return regressor(self.lengths, q, zero, zero, zero) @ self.pi
+        """g(q), the joint torques that hold the arm against gravity (Pinocchio)."""
+        return pin.computeGeneralizedGravity(self.model, self.data, np.asarray(q, dtype=float)).copy()
 
     def reset(self, q: np.ndarray, tensions: np.ndarray) -> None:
         """At rest at q with the given input tensions (the sliders pre-stretch the cables)."""
@@ -70,9 +78,15 @@ class CdsmPlant:
     def advance(self, motor_torque: np.ndarray, duration_s: float) -> None:
         """Integrate for `duration_s` holding the motor torques (zero-order hold)."""
         steps = max(1, round(duration_s / self.dt))
+        dt = duration_s / steps
         s, r = self.state, self.routing
-        self.tension = integrate(
-            s.q, s.v, s.x, s.xd, motor_torque / self.lead, self.external_torque, steps, duration_s / steps,
-            self.lengths, self.pi, r.bodies, r.local_m, r.entry_dirs, float(r.mu), float(r.v_sat_m_s),
-            self.free_length, self.k, self.c, self.mass, self.damping)
+        slider_force = motor_torque / self.lead
+        mu, v_sat, model, data = float(r.mu), float(r.v_sat_m_s), self.model, self.data
+        for _ in range(steps):
+            tension, force = cable_forces(s.q, s.v, s.x, s.xd, self.external_torque, self.friction, self.lengths,
+                                          r.bodies, r.local_m, r.entry_dirs, mu, v_sat, self.free_length, self.k,
+                                          self.c)
+            acc = pin.aba(model, data, s.q, s.v, force)
+            euler_update(s.q, s.v, s.x, s.xd, acc, slider_force, tension, dt, self.mass, self.damping)
+        self.tension = tension
         self.cables = r.evaluate(s.q, s.v, self.desc.arm.lengths_m)

@@ -1,8 +1,9 @@
-"""Compiled integration loop of the CDSM plant (numba): one call per control tick.
+"""Compiled parts of the CDSM plant step (numba); the rigid-body dynamics between them are Pinocchio's.
 
-Per step: cable geometry and capstan ratios (routing_kernel), input tensions from the lumped
-input-side elasticity, joint torques J tau0, rigid-body forward dynamics from the regressor
-(equal to Pinocchio's aba, tested), slider dynamics, then a semi-implicit Euler update.
+`cable_forces`: cable geometry and capstan ratios (routing_kernel), input tensions from the lumped
+input-side elasticity, and the generalised joint force J tau0 + external - F q_dot.
+`euler_update`: the slider dynamics and the semi-implicit Euler update, given the joint
+accelerations Pinocchio's `aba` computed for that force.
 """
 
 from __future__ import annotations
@@ -10,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from cdm_console.model.cdsm.regressor import forward_dynamics
 from cdm_console.model.cdsm.routing_kernel import evaluate_routing
 
 
@@ -25,20 +25,21 @@ def input_tensions(stretch, rate, stiffness, damping):  # pragma: no cover - com
 
 
 @njit(cache=True)
-def integrate(q, v, x, xd, slider_force, external_torque, steps, dt, lengths, pi, bodies, local, entry,
-              mu, v_sat, free_length, stiffness, damping, slider_mass, slider_damping):  # pragma: no cover
-    """Advance (q, v, x, xd) in place by `steps` steps of `dt`; returns the last input tensions."""
-    tension = np.zeros(free_length.shape[0])
-    for _ in range(steps):
-        routed = evaluate_routing(q, v, lengths, bodies, local, entry, mu, v_sat, False)
-        cable_len, cable_rate, jac = routed[5], routed[6], routed[8]
-        tension = input_tensions(cable_len + x - free_length, cable_rate + xd, stiffness, damping)
-        acc = forward_dynamics(lengths, pi, q, v, jac @ tension + external_torque)
-        slider_acc = (slider_force - tension - slider_damping * xd) / slider_mass
-        for j in range(3):
-            v[j] += dt * acc[j]
-            q[j] += dt * v[j]
-        for i in range(x.shape[0]):
-            xd[i] += dt * slider_acc[i]
-            x[i] += dt * xd[i]
-    return tension
+def cable_forces(q, v, x, xd, external_torque, friction, lengths, bodies, local, entry, mu, v_sat, free_length,
+                 stiffness, damping):  # pragma: no cover - compiled
+    """(input tensions, generalised joint force J tau0 + external - F q_dot) at the state (q, v, x, xd)."""
+    routed = evaluate_routing(q, v, lengths, bodies, local, entry, mu, v_sat, False)
+    cable_len, cable_rate, jac = routed[5], routed[6], routed[8]
+    tension = input_tensions(cable_len + x - free_length, cable_rate + xd, stiffness, damping)
+    return tension, jac @ tension + external_torque - friction * v
+
+
+@njit(cache=True)
+def euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slider_damping):  # pragma: no cover
+    """Semi-implicit Euler in place: joints with `acc`, sliders with M x_ddot = F - tau0 - C x_dot."""
+    for j in range(q.shape[0]):
+        v[j] += dt * acc[j]
+        q[j] += dt * v[j]
+    for i in range(x.shape[0]):
+        xd[i] += dt * (slider_force[i] - tension[i] - slider_damping * xd[i]) / slider_mass
+        x[i] += dt * xd[i]

@@ -93,9 +93,9 @@ class CdsmSimulation:
         model = replace(desc.routing, mu=p["capstan_mu"])
         true_routing = perturbed(model, p.si("routing_error"), desc.routing_error_seed)
         self.nominal_routing = replace(model, paid_out=p["capstan_model"] == "paid_out")
-        self.pi_true = desc.paper_pi(p["joint_friction"])
-        self.plant = CdsmPlant(desc, true_routing, self.pi_true, cable_stiffness=p.si("cable_stiffness"),
+        self.plant = CdsmPlant(desc, true_routing, p["joint_friction"], cable_stiffness=p.si("cable_stiffness"),
                                plant_step_s=p.si("plant_step"))
+        self.pi_true = self.plant.pi
         self.distributor = TensionDistributor()
         q0 = self._ref_table[0].q + p.si("initial_error")
         self.high = self._high_level(q0)

@@ -38,7 +38,7 @@ def step_metrics(
     settling_floor_rad: float,
     gains_satisfy_46: bool,
 ) -> dict[str, Any]:
-    """The five metrics of issue 7 from the recorded columns; `v_start` is V at each segment's start."""
+    """The five metrics of a random-steps run from the recorded columns; `v_start` is V at each segment's start."""
     t = rec["t"]
     interval = rec["status.interval"].astype(int)
     q = np.column_stack([rec[f"measurement.q_{j + 1}"] for j in range(n)])
