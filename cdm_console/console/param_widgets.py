@@ -20,6 +20,7 @@ from typing import Any
 import viser
 
 from cdm_console.console.guard import guarded
+from cdm_console.console.labels import label_of
 from cdm_console.params import Param, ParamError
 
 CLAMP_ECHO_S = 2.0
@@ -31,15 +32,41 @@ Refused = Callable[[str, "viser.ClientHandle | None"], None]
 """Show a refusal message (to the client that typed it, when known)."""
 
 
+LOG_DECADES = 4
+"""A number range spanning at least this many decades (from a positive low) gets a logarithmic slider."""
+
+
+def is_logarithmic(param: Param) -> bool:
+    """Whether the parameter's slider moves in decades (the range spans `LOG_DECADES` or more)."""
+    return (param.kind == "float" and param.low is not None and param.high is not None and param.low > 0
+            and math.log10(param.high / param.low) >= LOG_DECADES)
+
+
 def param_label(param: Param) -> str:
-    """Widget label: the name with its unit."""
-    return f"{param.name} [{param.unit}]" if param.unit not in ("", "-") else param.name
+    """Widget label: the human name (symbol and words) with its unit; a log slider says so."""
+    name = label_of(param.name) or param.name
+    unit = param.unit if param.unit not in ("", "-") else ""
+    if is_logarithmic(param):
+        return f"{name} [log₁₀ {unit}]".replace(" ]", "]")
+    return f"{name} [{unit}]" if unit else name
 
 
 def param_hint(param: Param) -> str:
-    """Hover text: the description, the allowed range and when a change takes effect."""
+    """Hover text: the description, the allowed range, when a change takes effect, the code name."""
     when = "applies at the next control tick" if param.live else "applies at the next reset"
-    return f"{param.description} — allowed {param.range_text()}; {when}."
+    decades = " The slider moves in decades: 3 means 10³." if is_logarithmic(param) else ""
+    return (f"{param.description} — allowed {param.range_text()}; {when}.{decades} "
+            f"Code name {param.name} (CLI: --set {param.name}=…).")
+
+
+def to_widget(param: Param, value: Any) -> Any:
+    """The widget's value for a parameter value (its exponent on a log slider)."""
+    return round(math.log10(value), 3) if is_logarithmic(param) and value > 0 else value
+
+
+def from_widget(param: Param, shown: Any) -> Any:
+    """The parameter value a widget's value stands for (four significant digits from a log slider)."""
+    return float(f"{10.0 ** shown:.4g}") if is_logarithmic(param) else shown
 
 
 def _slider_step(param: Param) -> float:
@@ -105,6 +132,10 @@ class ParamWidgets:
             handle = gui.add_dropdown(label, p.choices, initial_value=str(value), hint=hint)
         elif p.kind == "text":
             handle = gui.add_text(label, str(value), hint=hint)
+        elif is_logarithmic(p):
+            assert p.low is not None and p.high is not None
+            handle = gui.add_slider(label, to_widget(p, p.low), to_widget(p, p.high), 0.01, to_widget(p, value),
+                                    hint=hint)
         else:
             assert p.low is not None and p.high is not None
             cast = int if p.kind == "int" else float
@@ -114,7 +145,11 @@ class ParamWidgets:
         throttled = p.kind in ("int", "float", "text")
 
         def on_update(event: viser.GuiEvent) -> None:
-            self._received(p.name, event.target.value, event.client, throttled)
+            shown = event.target.value
+            # A log slider's echo of the stored value is that value, not a rounded neighbour of it.
+            same = shown == to_widget(p, self.values[p.name])
+            value = self.values[p.name] if same else from_widget(p, shown)
+            self._received(p.name, value, event.client, throttled)
 
         handle.on_update(guarded(on_update, self._on_refused, what=f"Changing {p.name}"))
         return handle
@@ -196,7 +231,7 @@ class ParamWidgets:
             self._pending.pop(name, None)
             handle = self.handles.get(name)
             if handle is not None:  # None: the widgets were removed (a rebuild) while a refusal was on its way
-                handle.value = value
+                handle.value = to_widget(self.params[name], value)
 
     def remove(self) -> None:
         """Remove every widget (the run was replaced)."""

@@ -102,7 +102,7 @@ def main() -> None:
             seen = page.evaluate("() => [window.__raf, window.__gauge, window.__plot]")
             browser_rates = [count / wall for count in seen]
             open_tab(page, "Tune")
-            thumb, _ = slider(page, "tau_m [N·m]")
+            thumb, _ = slider(page, "τ_m — joint-torque bound [N·m]")
             widgets = app.tune.widgets
             assert widgets is not None and app.runtime.sim is not None
             received: list[float] = []

@@ -63,7 +63,7 @@ def widget_id(page: Page, label: str) -> str:
 
 
 def slider(page: Page, label: str) -> tuple[Locator, Locator]:
-    """(the slider's thumb, its typed-value box) for a slider label such as 'tau_m [N·m]'."""
+    """(the slider's thumb, its typed-value box) for a slider label such as 'τ_m — joint-torque bound [N·m]'."""
     uid = widget_id(page, label)
     return page.locator(f'[id="{uid}"] [role=slider]'), page.locator(f'[id="{uid}"] ~ div input')
 

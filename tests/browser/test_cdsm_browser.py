@@ -53,10 +53,10 @@ def test_researcher_runs_the_cdsm_charging_path(console: ConsoleApp, page: Page,
     choose(page, "Controller", "theorem2")
     wait_for(lambda: _running(console, "cdsm_3dof", "theorem2"), timeout_s=60)
     open_tab(page, "Tune")
-    _, typed = slider(page, "eps2")
-    typed.fill("0.05")
+    _, typed = slider(page, "ε₂ — robust-term layer [log₁₀]")  # ε₂ spans six decades: its slider moves in them
+    typed.fill("-1.3")
     typed.press("Enter")
-    wait_for(lambda: console.runtime.sim.high.gains["eps2"] == pytest.approx(0.05))
+    wait_for(lambda: console.runtime.sim.high.gains["eps2"] == pytest.approx(10 ** -1.3, rel=1e-3))
     sees(page, "uncertainty bound estimate")  # the vs_hat plot of Theorem 2
 
     open_tab(page, "Run")

@@ -77,7 +77,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
 
     # τ_m: move the slider with the keyboard, then type a value; the run uses the new bound.
     open_tab(page, "Tune")
-    thumb, box = slider(page, "tau_m [N·m]")
+    thumb, box = slider(page, "τ_m — joint-torque bound [N·m]")
     thumb.focus()
     for _ in range(5):
         thumb.press("ArrowRight")
@@ -165,7 +165,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     page.get_by_role("button", name="Reset").click()  # (the dragged run may have reached its end by now)
     wait_for(lambda: runtime.status().t < 5.0 and not runtime.status().finished)
     open_tab(page, "Tune")
-    _, k2 = slider(page, "K2 [N·m·s/rad]")
+    _, k2 = slider(page, "K₂ — cable-loop velocity gain [N·m·s/rad]")
     k2.fill("0")
     k2.press("Enter")
     wait_for(lambda: "diverged" in runtime.status().fault)

@@ -30,7 +30,8 @@ def test_tune_panel_is_generated_from_the_declarations(app: ConsoleApp) -> None:
     assert set(app.tune.widgets.handles) == set(sim.params.declarations)
     slider = tune_handle(app, "tau_m")
     assert (slider.min, slider.max, slider.step, slider.value) == (0.5, 20.0, 0.1, 5.0)
-    assert slider.label == "tau_m [N·m]" and "[0.5, 20] N·m" in slider.hint
+    assert slider.label == "τ_m — joint-torque bound [N·m]" and "[0.5, 20] N·m" in slider.hint
+    assert "Code name tau_m" in slider.hint
     assert tune_handle(app, "shape").options == ("sine", "hold")
 
 
