@@ -20,6 +20,7 @@ import viser
 from cdm_console.console.calibrate_tab import CalibrateTab
 from cdm_console.console.framing import frame_camera
 from cdm_console.console.guard import guarded
+from cdm_console.console.labels import label_of
 from cdm_console.console.panels.charts import ChartsPanel
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.panels.presets import PresetsPanel
@@ -161,7 +162,8 @@ class ConsoleApp:
                                       apply_interval_s=self._apply_interval_s)
             self.run_panel.show_links.on_update(guarded(self._show_links, self.refuse, what="Show links"))
             self._disturb = gui.add_markdown("")
-        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, apply_interval_s=self._apply_interval_s)
+        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, self.report,
+                              apply_interval_s=self._apply_interval_s)
         self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report, self.refuse)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
@@ -264,7 +266,23 @@ class ConsoleApp:
             self.header.show_clock(status)
             self.presets.refresh()
             if status.fault and "Stopped" not in self.header.notice:
-                self.report(f"**⚠ Stopped:** {status.fault} — press Reset.")
+                with runtime.lock:
+                    log = runtime.sim.param_changes() if runtime.sim is not None else []
+                    changed = runtime.changed_params() if runtime.sim is not None else {}
+                self.report(stopped_notice(status.fault, log[-1] if log else None, changed))
+
+
+def stopped_notice(fault: str, last_change: tuple[float, str, object] | None, changed: Mapping[str, object]) -> str:
+    """Why the run stopped, the change that came before it, and the way out (restore, then reset)."""
+    text = f"**⚠ Stopped:** {fault}."
+    if last_change is not None:
+        t, name, value = last_change
+        text += f" It followed {label_of(name) or name} = {value} at t = {t:.2f} s."
+    elif changed:
+        text += " It ran with " + ", ".join(f"{label_of(n) or n} = {v}" for n, v in changed.items()) + "."
+    if changed:
+        return text + " Restore defaults in Tune (Reset keeps the changed values), then press Reset."
+    return text + " Press Reset."
 
 
 def disturb_hint(declared: Mapping[str, object]) -> str:

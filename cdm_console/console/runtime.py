@@ -13,7 +13,7 @@ import contextlib
 import math
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -177,14 +177,29 @@ class Runtime:
             variant={name: value for name, value in variant.items() if name in declared},
         )
 
-    def changed_params(self) -> dict[str, Any]:
-        """Parameters whose value differs from the experiment's own (the operator's changes, carried or live)."""
+    def defaults(self) -> dict[str, Any]:
+        """Each parameter's own value in this run: the paper's variant where it sets one, else the declaration's."""
         with self.lock:
             assert self.sim is not None and self.spec is not None
             variant = self.spec.variant
-            values = self.sim.params.as_dict()
-            defaults = {name: variant.get(name, p.default) for name, p in self.sim.params.declarations.items()}
-            return {name: value for name, value in values.items() if value != defaults[name]}
+            return {name: variant.get(name, p.default) for name, p in self.sim.params.declarations.items()}
+
+    def changed_params(self) -> dict[str, Any]:
+        """Parameters whose value differs from the experiment's own (the operator's changes, carried or live)."""
+        with self.lock:
+            assert self.sim is not None
+            defaults = self.defaults()
+            return {name: value for name, value in self.sim.params.as_dict().items() if value != defaults[name]}
+
+    def restore(self, names: Iterable[str]) -> dict[str, Any]:
+        """Put these parameters back to their own values (as changes: live ones at the next tick); returns them."""
+        with self.lock:
+            assert self.sim is not None
+            defaults, values = self.defaults(), self.sim.params.as_dict()
+            restored = {name: defaults[name] for name in names if values[name] != defaults[name]}
+            for name, value in restored.items():
+                self.set_param(name, value)
+            return restored
 
     # ----------------------------------------------------------------- thread
 
