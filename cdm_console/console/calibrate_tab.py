@@ -77,6 +77,8 @@ class CalibrateTab:
                 self.back_button = gui.add_button("Back", icon=viser.Icon.ARROW_LEFT, disabled=True)
                 self.retry_button = gui.add_button("Retry", icon=viser.Icon.REFRESH, disabled=True)
                 self.abort_button = gui.add_button("Abort", icon=viser.Icon.X, color="red", disabled=True)
+                self.use_button = gui.add_button("Use it in the live run", icon=viser.Icon.PLAYER_PLAY, visible=False,
+                                                 hint="Rebuild the live run with the calibration just saved")
                 self.live = gui.add_uplot(_empty(3), _series("t [s]", "θ [deg]", "q_m [rad]"), title="Data collected",
                                           scales=_scales(), axes=_axes(), height=180)
                 self.result = gui.add_uplot(_empty(3), _series("θ [deg]", "calibrated − ideal [mm]",
@@ -94,6 +96,7 @@ class CalibrateTab:
         self.back_button.on_click(self._guarded(lambda _: self._act(Procedure.back)))
         self.retry_button.on_click(self._guarded(lambda _: self._act(Procedure.retry)))
         self.abort_button.on_click(self._guarded(lambda _: self._act(Procedure.abort)))
+        self.use_button.on_click(self._guarded(lambda _: self.use_saved()))
         self.load_input.on_update(self._guarded(lambda _: self._enter_load()))
         self.saved.on_update(self._guarded(lambda _: self._show_saved()))
         self.live_choice.on_update(self._guarded(lambda _: self._use_in_live_run()))
@@ -142,11 +145,27 @@ class CalibrateTab:
                 self.refresh_saved()
             self.refresh()
 
+    def use_saved(self) -> None:
+        """Let the live run's controller use the calibration the wizard just saved."""
+        with self._lock:
+            p = self.procedure
+            if p is None or p.state != FINISHED or not p.result:
+                raise CalibrationError("no calibration was just saved")
+            saved = str(p.result["id"])
+        self.live_choice.value = saved  # runs `_use_in_live_run`, as the operator's choice would
+        self.refresh()
+
     def _enter_load(self) -> None:
         with self._lock:
             p = self.procedure
             if p is not None and "known_load_kg" in p.current.inputs:
-                p.set_input("known_load_kg", float(self.load_input.value))
+                typed = self.load_input.value
+                try:
+                    p.set_input("known_load_kg", float(typed))
+                except ParamError as error:
+                    kept = p.params["known_load_kg"]
+                    self.load_input.value = kept
+                    raise ParamError(f"{error}; the procedure keeps {kept} kg") from error
                 self.refresh()
 
     def _manage(self, calibration_id: str | None) -> None:
@@ -238,6 +257,8 @@ class CalibrateTab:
             self.back_button.disabled = view.state in (FINISHED, ABORTED) or view.index == 0
             self.retry_button.disabled = view.state != FAILED
             self.abort_button.disabled = view.state not in (ACTIVE, FAILED)
+            saved = p.result.get("id") if view.state == FINISHED and p.result else None
+            self.use_button.visible = saved is not None and self._runtime.calibrations.get(KIT.name) != saved
             self.load_input.disabled = view.state != ACTIVE or "known_load_kg" not in [i.name for i in view.inputs]
             self.progress.value = round(100.0 * view.progress, 1)
             self.step_md.content = _step_text(p, view)

@@ -74,6 +74,9 @@ def test_technician_calibrates_fkin_then_the_zero_offset(page: object, tmp_path:
     fkin = store.load("lims_elbow", fkin_id, root=tmp_path)
     assert fkin.summary["known_load_kg"] == 0.8
     assert {"sweep_unloaded.q_m", "sweep_loaded.theta", "fit.eta0", "table.fbar_rad"} <= set(fkin.arrays())
+    page.get_by_role("button", name="Use it in the live run").click()  # offered at Save
+    expect(page.get_by_text(re.compile(f"live run's controller uses: {fkin_id}"))).to_be_visible(timeout=30_000)
+    expect(page.get_by_role("button", name="Use it in the live run")).to_be_hidden(timeout=10_000)
 
     page.get_by_label("Procedure").click()
     page.get_by_role("option", name="Zero offset").click()
