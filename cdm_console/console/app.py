@@ -243,12 +243,12 @@ class ConsoleApp:
                 return  # another run was built meanwhile: rebuild for it next frame
             if runtime.epoch != self._epoch:
                 assert runtime.sim is not None
-                self.charts.rebuild(runtime.sim.plot_specs(), runtime.history)
+                self.charts.rebuild(runtime.sim.plot_specs(), runtime.history, runtime.sim.param_changes())
                 self._epoch = runtime.epoch
             state = (runtime.version, runtime.drag_target)
             dirty = state[0] != self._drawn[0] or state[1] is not self._drawn[1]
             frame = runtime.frame
-            data = self.charts.collect(runtime.history) if dirty else None
+            data = self.charts.collect(runtime.history, runtime.sim.param_changes()) if dirty and runtime.sim else None
         replaying = self.sessions is not None and self.sessions.frame(self.scene, self.header)
         if dirty and frame is not None and self.scene is not None and data is not None:
             if not replaying:  # while a session is replayed, the Sessions tab draws the scene

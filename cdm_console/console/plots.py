@@ -6,19 +6,25 @@ the whole rolling window is sent (uPlot redraws from full arrays), thinned to `m
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import viser
 import viser.uplot as uplot
 
+from cdm_console.console.change_marks import MARK_SCALE, NO_CHANGES, Change, mark_scale, mark_series, with_marks
 from cdm_console.console.history import SignalHistory
 from cdm_console.sim.simulation import PlotSpec
+
+ChartData = tuple[tuple[np.ndarray, ...], str]
+"""One chart's columns (t first, the change marks last) and its marks' legend text."""
 
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2")
 BOUND_RGB = "#7f3fbf"
 
 
-def series_for(spec: PlotSpec) -> tuple[uplot.Series, ...]:
-    """The x series (sim time) and one styled series per signal."""
+def series_for(spec: PlotSpec, marks: str = NO_CHANGES) -> tuple[uplot.Series, ...]:
+    """The x series (sim time), one styled series per signal, and the parameter-change marks."""
     labels = spec.labels if len(spec.labels) == len(spec.signals) else spec.signals
     result: list[uplot.Series] = [uplot.Series(label="t [s]")]
     for k, (name, label) in enumerate(zip(spec.signals, labels, strict=True)):
@@ -26,28 +32,31 @@ def series_for(spec: PlotSpec) -> tuple[uplot.Series, ...]:
             result.append(uplot.Series(label=label, stroke=BOUND_RGB, width=1.0, dash=(6.0, 4.0)))
         else:
             result.append(uplot.Series(label=label, stroke=PALETTE[k % len(PALETTE)], width=1.5))
-    return tuple(result)
+    return (*result, mark_series(marks))
 
 
 class PlotPanel:
     """The live charts of one run, placed in the GUI container active at creation."""
 
     def __init__(self, gui: viser.GuiApi, specs: tuple[PlotSpec, ...], history: SignalHistory, window_s: float,
-                 *, max_points: int = 500) -> None:
+                 changes: Sequence[Change] = (), *, max_points: int = 500) -> None:
         """Charts created with the history's current window in them (never an empty chart filled later)."""
         self.specs = specs
         self._max_points = max_points
         self.handles: list[viser.GuiUplotHandle] = []
+        self._marks: list[str] = []
         self.updates = 0
-        for spec, columns in zip(specs, self.collect(history, window_s), strict=True):
+        for spec, (columns, marks) in zip(specs, self.collect(history, window_s, changes), strict=True):
             if not columns[0].size:
-                columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 1))
+                columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 2))
+            self._marks.append(marks)
             self.handles.append(
                 gui.add_uplot(
                     columns,
-                    series_for(spec),
+                    series_for(spec, marks),
                     title=f"{spec.title} [{spec.unit}]" if spec.unit else spec.title,
-                    scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True)},
+                    scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True),
+                            MARK_SCALE: mark_scale()},
                     # The y axis gets room for labels such as −0.002; tick marks off, as in viser's default.
                     axes=(uplot.Axis(ticks=uplot.Axis_Ticks(show=False)),
                           uplot.Axis(size=64, ticks=uplot.Axis_Ticks(show=False))),
@@ -55,13 +64,17 @@ class PlotPanel:
                 )
             )
 
-    def collect(self, history: SignalHistory, window_s: float) -> list[tuple[np.ndarray, ...]]:
-        """Copy the last `window_s` seconds of every chart's signals out of the history."""
-        return [history.window(spec.signals, window_s, self._max_points) for spec in self.specs]
+    def collect(self, history: SignalHistory, window_s: float,
+                changes: Sequence[Change] = ()) -> list[ChartData]:
+        """Copy the last `window_s` seconds of every chart's signals out of the history, with the change marks."""
+        return [with_marks(history.window(spec.signals, window_s, self._max_points), changes) for spec in self.specs]
 
-    def send(self, data: list[tuple[np.ndarray, ...]]) -> None:
+    def send(self, data: list[ChartData]) -> None:
         """Push one frame of chart data (as returned by `collect`) to the browsers."""
-        for columns, handle in zip(data, self.handles, strict=True):
+        for k, ((columns, marks), handle) in enumerate(zip(data, self.handles, strict=True)):
+            if marks != self._marks[k]:  # a new change in the window: its legend entry names it
+                handle.series = series_for(self.specs[k], marks)
+                self._marks[k] = marks
             if columns[0].size:
                 handle.data = columns
         self.updates += 1

@@ -1,7 +1,8 @@
 """Charts of a replayed session: one uPlot per plot the run offered, up to the replay position.
 
 The series are the signals the console plotted live, as the session's frames kept them; an
-overlaid second session adds its own series, dashed, on the same time since start.
+overlaid second session adds its own series, dashed, on the same time since start. The
+session's live parameter changes are marked as on the live charts.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import numpy as np
 import viser
 import viser.uplot as uplot
 
+from cdm_console.console.change_marks import MARK_SCALE, mark_scale, mark_series, with_marks
 from cdm_console.console.plots import series_for
 from cdm_console.sessions.replay import frame_series
 from cdm_console.sessions.session import Session
@@ -32,21 +34,25 @@ class ReplayCharts:
         self.session = session
         self.overlay = overlay
         self.handles: list[tuple[PlotSpec, viser.GuiUplotHandle]] = []
+        start = float(session.t[0]) if len(session.t) else 0.0
+        self._changes = [(float(c["t"]) - start, str(c["name"]), c["value"]) for c in session.param_changes]
         for spec in (spec_from_meta(raw) for raw in session.meta.get("plot_specs") or []):
-            series = list(series_for(spec))
+            *series, marks = series_for(spec)
             if overlay is not None:
                 labels = spec.labels if len(spec.labels) == len(spec.signals) else spec.signals
                 series += [
                     uplot.Series(label=f"{overlay.name}: {label}", stroke=s.get("stroke"), width=1.0, dash=(3.0, 3.0))
                     for label, s in zip(labels, series[1:], strict=True)
                 ]
+            series.append(marks)
             title = f"{spec.title} [{spec.unit}] — {session.name}" if spec.unit else f"{spec.title} — {session.name}"
             with container:
                 handle = gui.add_uplot(
                     tuple(np.zeros(1) for _ in series),
                     tuple(series),
                     title=title,
-                    scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True)},
+                    scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True),
+                            MARK_SCALE: mark_scale()},
                     height=170,
                 )
             self.handles.append((spec, handle))
@@ -62,6 +68,9 @@ class ReplayCharts:
                     for y in other[1:]
                 )
                 data = (*data, *resampled)
+            data, marks = with_marks(data, self._changes)
+            if marks != handle.series[-1]["label"]:
+                handle.series = (*handle.series[:-1], mark_series(marks))
             if data[0].size:
                 handle.data = data
 

@@ -100,7 +100,8 @@ def test_overlay_adds_the_second_sessions_series(app: ConsoleApp) -> None:
     alone = [len(handle.series) for _, handle in tab.charts.handles]
     tab.overlay_choice.value = "b"
     wait_until(lambda: tab._drawn_t is not None)
-    assert [len(handle.series) for _, handle in tab.charts.handles] == [2 * n - 1 for n in alone]
+    # t, each signal twice (this session and the overlaid one), and the change marks once
+    assert [len(handle.series) for _, handle in tab.charts.handles] == [2 * n - 2 for n in alone]
 
 
 def test_downloads_are_the_exports(app: ConsoleApp) -> None:

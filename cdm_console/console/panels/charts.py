@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-import numpy as np
+from collections.abc import Sequence
+
 import viser
 
+from cdm_console.console.change_marks import Change
 from cdm_console.console.history import SignalHistory
 from cdm_console.console.param_widgets import ParamWidgets, Refused
-from cdm_console.console.plots import PlotPanel
+from cdm_console.console.plots import ChartData, PlotPanel
 from cdm_console.params import ParamSet
 from cdm_console.sim.simulation import PlotSpec
 
@@ -26,7 +28,7 @@ class ChartsPanel:
                                          apply_interval_s=apply_interval_s, group_folders=False)
         self.plots: PlotPanel | None = None
 
-    def rebuild(self, specs: tuple[PlotSpec, ...], history: SignalHistory) -> None:
+    def rebuild(self, specs: tuple[PlotSpec, ...], history: SignalHistory, changes: Sequence[Change] = ()) -> None:
         """Replace the charts with new ones for the run now loaded, starting from `history`.
 
         Called for every new run and every restart of sim time (reset, loop), not only when the
@@ -38,14 +40,14 @@ class ChartsPanel:
         if self.plots is not None:
             self.plots.remove()
         with self._container:
-            self.plots = PlotPanel(self._gui, specs, history, float(self._settings["plot_window_s"]))
+            self.plots = PlotPanel(self._gui, specs, history, float(self._settings["plot_window_s"]), changes)
 
-    def collect(self, history: SignalHistory) -> list[tuple[np.ndarray, ...]]:
-        """The data every chart will show (call with the runtime's lock held: it copies)."""
+    def collect(self, history: SignalHistory, changes: Sequence[Change] = ()) -> list[ChartData]:
+        """The data every chart will show, with the change marks (call with the runtime's lock held: it copies)."""
         assert self.plots is not None
-        return self.plots.collect(history, float(self._settings["plot_window_s"]))
+        return self.plots.collect(history, float(self._settings["plot_window_s"]), changes)
 
-    def send(self, data: list[tuple[np.ndarray, ...]]) -> None:
+    def send(self, data: list[ChartData]) -> None:
         """Push collected data to the browsers (no lock needed)."""
         assert self.plots is not None
         self.plots.send(data)
