@@ -85,6 +85,7 @@ class ConsoleApp:
         self._apply_interval_s = apply_interval_s
         self.runtime = Runtime(kit_loader)
         self.runtime.paused = start_paused
+        self.runtime.loop_at_end = True  # a newcomer opening the page a minute later still sees the robot move
         self.settings = console_settings()
         self.scene_rate, self.plot_rate = RateMeter(), RateMeter()
         self.server: viser.ViserServer | None = None

@@ -167,7 +167,7 @@ class SessionsTab:
             if self.writer is None:
                 self.start_recording(self.name.value.strip(), force=self.force.value)
             else:
-                self.stop_recording()
+                self.stop_recording(ended_by="the operator")
 
     def start_recording(self, name: str = "", *, force: bool = False) -> SessionWriter:
         """Record the live run from now on as `name` (automatic if empty); refuses an existing name."""
@@ -179,6 +179,9 @@ class SessionsTab:
                 if sim is None:
                     raise SessionError("no run to record")
                 name = name or default_name(sim.robot, sim.experiment_name)
+                if not force and name in session_names(root=self._root):  # said for the page, not the CLI
+                    raise SessionError(f"a session called {name!r} already exists: tick 'Overwrite existing' "
+                                       "to replace it, or choose another name")
                 self.writer = SessionWriter.open(sim, name, root=self._root, force=force)
             self._record_wall = time.monotonic()
             self.record.label = "Stop recording"

@@ -69,9 +69,8 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     runtime = console.runtime
     assert runtime.spec is not None and (runtime.spec.experiment, runtime.spec.controller) == ("exp1", "proposed")
     check_robot_rendered(page, console, screenshots)
-    # Keep it running for the rest of the visit: loop at the end, start from t = 0.
-    page.locator("label").filter(has_text="Loop at end").click()
-    wait_for(lambda: runtime.loop_at_end)
+    # It keeps running for the rest of the visit (Loop at end is on from the start); start from t = 0.
+    assert runtime.loop_at_end and page.get_by_label("Loop at end").is_checked()
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: runtime.status().t < 1.0 and not runtime.status().finished)
 

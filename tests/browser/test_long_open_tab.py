@@ -51,8 +51,7 @@ def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: Cons
     runtime = console.runtime
     console.run_panel.settings.handles["speed"].value = "max"  # as the page's dropdown sends it
     wait_for(lambda: runtime.speed is None)
-    page.locator("label").filter(has_text="Loop at end").click()
-    wait_for(lambda: runtime.loop_at_end)
+    assert runtime.loop_at_end  # the console's default: runs start over at their end
     actions = 0
     for round_ in range(2):
         open_tab(page, "Presets")

@@ -198,7 +198,7 @@ def test_preset_runs_the_experiment_and_shows_the_paper_value(app: ConsoleApp) -
     labels = [b.label for b in app.presets._buttons]
     assert labels == ["track · load_mass = 0", "track · load_mass = 1", "comply · paper setting"]
     app.presets._buttons[1].value = True  # click
-    wait_until(lambda: app.runtime.status().finished)
+    wait_until(lambda: app.runtime.result is not None)  # (the console loops: the run starts over after it)
     wait_until(lambda: "| mae_deg |" in app.presets.results.content)
     assert "| 1.5 |" in app.presets.results.content
 

@@ -67,7 +67,7 @@ def test_experiment_3_preset_runs_and_shows_the_papers_minimum_tension(lims: Con
     lims.runtime.set_speed(None)
     button = next(b for b in lims.presets._buttons if b.label.startswith("exp3"))
     button.value = True
-    wait_until(lambda: lims.runtime.status().finished, timeout_s=60)
+    wait_until(lambda: lims.runtime.result is not None, timeout_s=60)  # (it loops: the run starts over after it)
     wait_until(lambda: "min_tension_n" in lims.presets.results.content)
     row = next(line for line in lims.presets.results.content.splitlines() if line.startswith("| min_tension_n"))
     assert row.endswith("| 11.08 |")

@@ -13,7 +13,11 @@ from cdm_console.sim.simulation import GaugeView, Snapshot
 
 
 def clock_text(status: RunStatus) -> str:
-    """'t = 3.21 s / 18 s · running at 1.00×' (or paused / finished / stopped)."""
+    """'t = 3.210 s / 18 s · running at 1.00×' (or paused / finished / stopped).
+
+    Milliseconds, so a Step (one control tick, 1 ms on the LIMS elbow) always moves the clock;
+    the achieved speed is never shown below zero.
+    """
     if status.fault:
         state = "**stopped**"
     elif status.finished:
@@ -21,8 +25,8 @@ def clock_text(status: RunStatus) -> str:
     elif status.paused:
         state = "**paused**"
     else:
-        state = f"running at {status.achieved_speed:.2f}×"
-    return f"t = {status.t:.2f} s / {status.duration_s:g} s · {state}"
+        state = f"running at {max(0.0, status.achieved_speed):.2f}×"
+    return f"t = {status.t:.3f} s / {status.duration_s:g} s · {state}"
 
 
 def gauge_html(gauge: GaugeView) -> str:
