@@ -17,6 +17,7 @@ from typing import Any
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import get_kit, robot_names
+from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
@@ -54,7 +55,7 @@ def build_parser() -> argparse.ArgumentParser:
     params.add_argument("--json", action="store_true")
     params.set_defaults(func=cmd_params)
 
-    bench = sub.add_parser("bench", help="real-time factor of each experiment run headless")
+    bench = sub.add_parser("bench", help="real-time factor of each experiment, a reference and whole processes")
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
@@ -98,6 +99,9 @@ def cmd_run(args: argparse.Namespace) -> int:
 
         writer = SessionWriter.open(sim, args.save, force=args.force)
     wall = run_to_end(sim, on_tick=writer.update if writer else None)
+    note = cold_cache_note()
+    if note:
+        print(note, file=sys.stderr)
     if writer is not None:
         writer.close(complete=True, ended_by="end" if sim.health.ok else "diverged")
     result = {
@@ -162,19 +166,10 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """Time every experiment of every (chosen) robot with its default controller (or all of them)."""
-    print(f"{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x real time':>12s}")
-    for robot in args.robot or robot_names():
-        kit = get_kit(robot)
-        controllers = kit.controllers if args.all_controllers else (kit.default_controller,)
-        kit.build(kit.default_experiment, kit.default_controller).step()  # load compiled kernels before timing
-        for experiment in kit.experiments:
-            for controller in controllers:
-                sim = kit.build(experiment, controller)
-                wall = run_to_end(sim)
-                print(f"{robot:12s} {experiment:14s} {controller:12s} {sim.t:7.1f} {wall:8.2f} "
-                      f"{sim.t / max(wall, 1e-9):12.1f}", flush=True)
-    return 0
+    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`)."""
+    from cdm_console.bench.command import cmd_bench as bench
+
+    return bench(args)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,1 @@
+"""Benchmarks: `cdm-console bench` and the independent LIMS reference it measures against."""

@@ -1,0 +1,117 @@
+"""`cdm-console bench`: how fast each robot runs, beside a yardstick, on this machine under its load.
+
+Prints the machine and its load, whether the numba caches were cold, each experiment's loop
+(real-time factor by wall and by CPU time), the LIMS Exp 1 loop beside the independent reference
+of `bench.reference`, and whole processes (start-up, `run --json`, the reference) with their
+wall time and peak memory. CPU times are shown because a shared machine inflates wall times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import time
+from typing import Any
+
+from cdm_console.registry import get_kit, robot_names
+from cdm_console.sim.numba_cache import compiled_in_this_process
+from cdm_console.sim.runner import run_to_end
+
+
+def _machine() -> str:
+    load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    return f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}, load average {load}"
+
+
+#: Run a module as __main__ and report the process's own peak memory (VmHWM: reset at exec, unlike
+#: getrusage's maxrss, which keeps the forking parent's) on stderr at exit.
+_MEASURED = ("import atexit, runpy, sys\n"
+             "def report():\n"
+             "    peak = [line for line in open('/proc/self/status') if line.startswith('VmHWM')]\n"
+             "    sys.stderr.write('PEAK_RSS_KB ' + (peak[0].split()[1] if peak else 'nan') + '\\n')\n"
+             "atexit.register(report)\n"
+             "sys.argv = sys.argv[1:]\n"
+             "runpy.run_module(sys.argv[0], run_name='__main__', alter_sys=True)\n")
+
+
+def _process(module: str, *argv: str) -> dict[str, Any]:
+    """Run `python -m module argv...` to its end: wall time, CPU time and peak resident memory (MB)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    child = subprocess.run([sys.executable, "-c", _MEASURED, module, *argv], capture_output=True, text=True,
+                           check=False)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    peak = [line.split()[1] for line in child.stderr.splitlines() if line.startswith("PEAK_RSS_KB")]
+    return {"wall_s": wall, "rss_mb": float(peak[0]) / 1024.0 if peak else float("nan"), "rc": child.returncode,
+            "stdout": child.stdout,
+            "cpu_s": after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime}
+
+
+def _warm_up(robot: str) -> str:
+    """Build and step each robot once before timing, and say whether that compiled (a cold numba cache)."""
+    kit = get_kit(robot)
+    start = time.perf_counter()
+    sim = kit.build(kit.default_experiment, kit.default_controller)
+    step_many = getattr(sim, "step_many", None)
+    if step_many is not None:
+        step_many(1)
+    sim.step()
+    spent = time.perf_counter() - start
+    compiled = len(compiled_in_this_process())
+    state = f"cold: {compiled} kernels compiled so far in this process" if compiled else "warm"
+    return f"{robot}: first build and tick {spent:.2f} s (numba cache {state})"
+
+
+def _time_run(kit: Any, experiment: str, controller: str) -> tuple[float, float, float]:
+    """(sim seconds, loop wall, loop CPU) of one run to its end."""
+    sim = kit.build(experiment, controller)
+    cpu = time.process_time()
+    wall = run_to_end(sim)
+    return sim.t, wall, time.process_time() - cpu
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """Time every experiment of every (chosen) robot, the LIMS yardstick and whole processes."""
+    robots = args.robot or robot_names()
+    print(f"machine: {_machine()}")
+    for robot in robots:
+        print(_warm_up(robot))
+    print(f"\n{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x RT':>8s} "
+          f"{'CPU s':>7s} {'x RT CPU':>9s}")
+    exp1_loop: tuple[float, float, float] | None = None
+    for robot in robots:
+        kit = get_kit(robot)
+        controllers = kit.controllers if args.all_controllers else (kit.default_controller,)
+        for experiment in kit.experiments:
+            for controller in controllers:
+                sim_s, wall, cpu = _time_run(kit, experiment, controller)
+                if (robot, experiment, controller) == ("lims_elbow", "exp1", "proposed"):
+                    exp1_loop = (sim_s, wall, cpu)
+                print(f"{robot:12s} {experiment:14s} {controller:12s} {sim_s:7.1f} {wall:8.3f} "
+                      f"{sim_s / max(wall, 1e-9):8.1f} {cpu:7.3f} {sim_s / max(cpu, 1e-9):9.1f}", flush=True)
+    if exp1_loop is not None:
+        reference = _process("cdm_console.bench.reference")
+        figures = json.loads(reference["stdout"])
+        sim_s, wall, cpu = exp1_loop
+        print(f"\nLIMS Exp 1 loop (proposed, no load): {sim_s / wall:.1f}x real time; the independent numpy reference "
+              f"(bench/reference.py) {figures['sim_s'] / figures['loop_s']:.1f}x; loop {figures['loop_s'] / wall:.1f}x "
+              f"faster by wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time "
+              f"(reference MAE {figures['mae_deg']:.6f} deg)")
+        print(f"  reference whole process: {reference['wall_s']:.2f} s wall, {reference['cpu_s']:.2f} s CPU, "
+              f"peak RSS {reference['rss_mb']:.0f} MB")
+    print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s}")
+    commands = [("cdm-console --help", ["--help"])]
+    commands += [(f"cdm-console run --robot {robot} --json", ["run", "--robot", robot, "--json"]) for robot in robots]
+    for label, argv in commands:
+        result = _process("cdm_console.cli", *argv)
+        failed = "" if result["rc"] == 0 else f"  (exit code {result['rc']})"
+        print(f"{label:44s} {result['wall_s']:8.2f} {result['cpu_s']:7.2f} {result['rss_mb']:12.0f}{failed}",
+              flush=True)
+    print(f"\nload average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    return 0

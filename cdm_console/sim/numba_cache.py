@@ -1,0 +1,35 @@
+"""Whether this process paid for compiling: the project's numba kernels that missed their disk cache.
+
+numba compiles a kernel on its first call unless its cache (beside the source, in __pycache__, or
+under $NUMBA_CACHE_DIR) holds it; the first run after an install or a change compiles, later runs
+load. The commands report a cold cache instead of paying for it silently.
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def compiled_in_this_process() -> list[str]:
+    """Qualified names of the project's numba functions compiled here rather than loaded from cache."""
+    if "numba" not in sys.modules:
+        return []
+    from numba.core.registry import CPUDispatcher
+
+    names = set()
+    for name, module in list(sys.modules.items()):
+        if not name.startswith("cdm_console") or module is None:
+            continue
+        for value in list(vars(module).values()):
+            if isinstance(value, CPUDispatcher) and value.stats.cache_misses:
+                names.add(f"{value.py_func.__module__}.{value.py_func.__qualname__}")
+    return sorted(names)
+
+
+def cold_cache_note() -> str | None:
+    """One line for stderr when this process compiled kernels (a cold cache), else None."""
+    names = compiled_in_this_process()
+    if not names:
+        return None
+    return (f"cdm-console: numba cache was cold: compiled {len(names)} kernels in this run "
+            f"({', '.join(n.rsplit('.', 1)[-1] for n in names)}); they are cached now, later runs start warm")
