@@ -11,8 +11,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba.extending import register_jitable
 
+from cdm_console.jit import register_jitable
 from cdm_console.params import Param, ParamError, ParamSet
 
 TRAJECTORY_TYPES = ("cosine_ramp", "sine", "steps", "hold", "waypoints")

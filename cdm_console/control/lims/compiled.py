@@ -15,13 +15,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba.extending import register_jitable
 
 from cdm_console.control.differentiator import levant_update, low_pass
 from cdm_console.control.lims.kinematics import KinematicsController
 from cdm_console.control.lims.knowledge import elbow_regressor, motor_target, nominal_dl_dtheta
 from cdm_console.control.lims.pid import PidController
 from cdm_console.control.lims.proposed import ProposedController, saturate
+from cdm_console.jit import register_jitable
 from cdm_console.model.lims.cables import FkinModel, fkin_terms
 
 PROPOSED, PID, KINEMATICS = 0, 1, 2

@@ -11,8 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import Protocol
 
-from numba.extending import register_jitable
-
+from cdm_console.jit import register_jitable
 from cdm_console.model.lims.description import LinkInertia
 
 G0 = 9.81

@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import math
 
-from numba.extending import register_jitable
-
 from cdm_console.control.lims.base import ControlOutput, controller_params
 from cdm_console.control.lims.cable_loop import CABLE_LOOP_PARAMS, KBAR_PARAM, MotorSetpoint
 from cdm_console.control.lims.knowledge import ElbowKnowledge, Measurement
 from cdm_console.control.trajectories import Reference
+from cdm_console.jit import register_jitable
 from cdm_console.params import Param, ParamSet
 
 JOINT_LOOP_PARAMS: tuple[Param, ...] = (

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from numba.extending import register_jitable
+from cdm_console.jit import register_jitable
 
 
 @register_jitable

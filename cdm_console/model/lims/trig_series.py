@@ -15,7 +15,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+
+from cdm_console.jit import njit
 
 HARMONICS = 6
 """Highest harmonic of phi kept; the elbow needs 2, the margin catches other geometries."""

@@ -16,8 +16,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from cdm_console.jit import njit
 from cdm_console.model.lims.cables import cable_tensions, fkin_terms
 from cdm_console.model.lims.drive import drive_torque
 from cdm_console.model.lims.sensors import differenced_reading

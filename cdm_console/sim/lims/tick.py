@@ -15,11 +15,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from cdm_console.control.lims.compiled import G_K1, G_K2, controller_step
 from cdm_console.control.lims.knowledge import nominal_dl_dtheta
 from cdm_console.control.trajectories import analytic_reference
+from cdm_console.jit import njit
 from cdm_console.model.lims.cables import cable_tensions, fkin_terms
 from cdm_console.model.lims.sensors import differenced_reading, quantise
 from cdm_console.sim.lims.kernel import advance, stick_force
