@@ -1,4 +1,5 @@
-"""Nothing in the results moves: every recorded run's metrics equal the golden ones to 1e-9 relative.
+"""Nothing in the results moves: every recorded run's metrics equal the golden ones to 1e-9 relative
+(or 1e-12 absolute in SI units, for metrics that are zero up to round-off).
 
 The golden files were written by `python -m tests.golden.record` before the speed work (issue 15);
 a change that is meant to move results regenerates them and says so in its commit.
@@ -17,14 +18,17 @@ from cdm_console.tables import run_job
 from .record import golden_path
 
 RTOL = 1e-9
+ATOL = 1e-12
+"""Round-off floor in SI units (rad, N, N·m, s): metrics that are zero up to round-off (a settled
+error of 1e-13 rad, a V increase of 1e-15) are compared absolutely."""
 
 
 def _close(a: Any, b: Any) -> bool:
-    """Equal, with floats to RTOL relative (NaN equals NaN)."""
+    """Equal, with floats to RTOL relative or ATOL absolute (NaN equals NaN)."""
     if isinstance(a, float) or isinstance(b, float):
         if math.isnan(a) and math.isnan(b):
             return True
-        return math.isclose(a, b, rel_tol=RTOL, abs_tol=1e-300)
+        return math.isclose(a, b, rel_tol=RTOL, abs_tol=ATOL)
     if isinstance(a, list) and isinstance(b, list):
         return len(a) == len(b) and all(_close(x, y) for x, y in zip(a, b, strict=True))
     if isinstance(a, dict) and isinstance(b, dict):

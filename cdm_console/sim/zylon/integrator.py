@@ -14,11 +14,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg.lapack import dposv
 
 from cdm_console.control.zylon.full_state import AffineLaw
 from cdm_console.model.zylon.arm import RigidArm
 from cdm_console.model.zylon.cable import CablePairs
+from cdm_console.sim.zylon import step_kernel
 
 
 @dataclass
@@ -89,20 +89,20 @@ class ClosedLoopIntegrator:
         self.advance(x, 1)
 
     def advance(self, x: PlantState, steps: int) -> None:
-        """`steps` steps of `dt_s`, in place."""
+        """`steps` steps of `dt_s`, in place: compiled arithmetic around live Pinocchio (`step_kernel`)."""
         n, h, arm = self.arm.n, self.dt_s, self.arm
         state = np.concatenate((x.sigma1, x.sigma2, x.q, x.v))
         a, b, update, shift, external = self._a, self._b, self._update, self._m_shift, self.external_torque_nm
         accel = self._accel
+        out, v_mid = np.empty(4 * n), np.empty(n)
+        q_mid = out[3 * n :]
         for _ in range(steps):
-            out = a @ state + b
-            q_mid, v = out[3 * n :], state[3 * n :]
-            mass = arm.mass_matrix(q_mid) + shift
-            rhs = out[2 * n : 3 * n] - h * (arm.nonlinear_effects(q_mid, v + 0.5 * h * accel) - external)
-            _, dv, info = dposv(mass, rhs)
-            if info != 0:  # gains outside (46) can make the shifted matrix indefinite
-                dv = np.linalg.solve(mass, rhs)
-            state += update @ np.concatenate((out[: 2 * n], v, dv))
-            accel = dv / h
+            step_kernel.predict(a, b, state, out, v_mid, accel, h)
+            mass = arm.mass_matrix(q_mid)
+            effects = arm.nonlinear_effects(q_mid, v_mid)
+            if not step_kernel.correct(mass, shift, effects, external, out, update, state, accel, h):
+                # gains outside (46) can make the shifted matrix indefinite
+                rhs = out[2 * n : 3 * n] - h * (effects - external)
+                step_kernel.apply_update(out, np.linalg.solve(mass + shift, rhs), update, state, accel, h)
         self._accel = accel
         x.sigma1[:], x.sigma2[:], x.q[:], x.v[:] = state[:n], state[n : 2 * n], state[2 * n : 3 * n], state[3 * n :]
