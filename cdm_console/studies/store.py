@@ -11,14 +11,15 @@ from __future__ import annotations
 import os
 import shutil
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pyarrow as pa
-import pyarrow.parquet as pq
 import yaml
 
 from cdm_console.sessions.store import sessions_root
 from cdm_console.studies.spec import StudyError, StudySpec, check_name, spec_from_dict
+
+if TYPE_CHECKING:
+    import pyarrow as pa
 
 SPEC_FILE = "spec.yaml"
 ROWS_FILE = "rows.parquet"
@@ -73,6 +74,9 @@ def flatten(run: int, row: dict[str, Any]) -> dict[str, Any]:
 
 def save_rows(name: str, rows: list[dict[str, Any]], root: str | Path | None = None) -> Path:
     """Write every row (flat, sorted by run) as rows.parquet, atomically."""
+    import pyarrow as pa  # pyarrow: only where rows are stored (not to list the commands)
+    import pyarrow.parquet as pq
+
     path = study_dir(name, root) / ROWS_FILE
     ordered = sorted(rows, key=lambda r: r["run"])
     columns: dict[str, None] = {}
@@ -87,6 +91,8 @@ def save_rows(name: str, rows: list[dict[str, Any]], root: str | Path | None = N
 
 def _column(values: list[Any]) -> pa.Array:
     """An Arrow column; mixed numbers become floats, anything else mixed becomes text."""
+    import pyarrow as pa
+
     try:
         return pa.array(values)
     except (pa.ArrowInvalid, pa.ArrowTypeError):
@@ -98,6 +104,8 @@ def load_rows(name: str, root: str | Path | None = None) -> list[dict[str, Any]]
     path = existing_study_dir(name, root) / ROWS_FILE
     if not path.is_file():
         return []
+    import pyarrow.parquet as pq
+
     return pq.read_table(path).to_pylist()
 
 
