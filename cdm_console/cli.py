@@ -58,6 +58,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--study", action="store_true",
+                       help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -163,6 +165,11 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     """Time every experiment of every (chosen) robot with its default controller (or all of them)."""
+    if args.study:
+        from cdm_console.studies.bench import bench_study
+
+        bench_study()
+        return 0
     print(f"{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x real time':>12s}")
     for robot in args.robot or robot_names():
         kit = get_kit(robot)

@@ -29,6 +29,7 @@ from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene, urdf_path
 from cdm_console.console.sessions_tab import SessionsTab
 from cdm_console.console.settings import console_settings
+from cdm_console.console.studies_tab import StudiesTab
 from cdm_console.registry import RobotKit, get_kit, robot_names
 
 
@@ -95,6 +96,7 @@ class ConsoleApp:
         self._last_status = 0.0
         self.sessions: SessionsTab | None = None
         self.calibrate: CalibrateTab | None = None
+        self.studies: StudiesTab | None = None
 
     # ----------------------------------------------------------------- lifecycle
 
@@ -118,6 +120,8 @@ class ConsoleApp:
             self.sessions.close()
         if self.calibrate is not None:
             self.calibrate.stop()
+        if self.studies is not None:
+            self.studies.close()
         self.runtime.stop()
         if self.server is not None:
             self.server.stop()
@@ -152,6 +156,7 @@ class ConsoleApp:
         presets_tab = tabs.add_tab("Presets", viser.Icon.LIST)
         sessions_tab = tabs.add_tab("Sessions", viser.Icon.DATABASE)
         calibrate_tab = tabs.add_tab("Calibrate", viser.Icon.RULER_MEASURE)
+        studies_tab = tabs.add_tab("Studies", viser.Icon.FLASK)
         status_tab = tabs.add_tab("Status", viser.Icon.HEART_RATE_MONITOR)
         with run_tab:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
@@ -163,6 +168,7 @@ class ConsoleApp:
         self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
+        self.studies = StudiesTab(gui, studies_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)
         plots_window = gui.add_panel()
@@ -201,6 +207,8 @@ class ConsoleApp:
         self.tune.rebuild()
         self.charts.rebuild(runtime.sim.plot_specs())
         self.presets.rebuild()
+        if self.studies is not None:
+            self.studies.rebuild()
         self.run_panel.refresh_choices(kit)
 
     # ----------------------------------------------------------------- loop

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import os
+import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -44,7 +45,7 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
             yield client
         return
     n = workers or os.cpu_count() or 1
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         yield client
 
@@ -85,8 +86,11 @@ class Recorder:
 
 
 def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dict[str, Any]]],
-                    recorder: Recorder) -> list[dict[str, Any]]:
-    """Run `points` on the cluster and record each row; returns their rows in the points' order."""
+                    recorder: Recorder, stop: threading.Event | None = None) -> list[dict[str, Any]]:
+    """Run `points` on the cluster and record each row; returns their rows in the points' order.
+
+    Ctrl-C, or `stop` being set (checked as each row arrives), cancels what is left: StudyInterrupted.
+    """
     futures = {client.submit(evaluate, spec.robot, spec.experiment, spec.controller, spec.calibration, values,
                              pure=False): run for run, values in points}
     try:
@@ -98,6 +102,8 @@ def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dic
                 row = {"status": "error", "reason": f"{type(exc).__name__}: {exc}", "wall_s": 0.0,
                        "worker": worker_name()}
             recorder.add(flatten(run, row))
+            if stop is not None and stop.is_set():
+                raise KeyboardInterrupt
     except KeyboardInterrupt:
         client.cancel(list(futures))
         recorder.flush()
@@ -107,7 +113,7 @@ def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dic
 
 
 def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None,
-              on_row: RowCallback | None = None) -> list[dict[str, Any]]:
+              on_row: RowCallback | None = None, stop: threading.Event | None = None) -> list[dict[str, Any]]:
     """Run a validated study (resuming a stored one); returns every row, by run."""
     rows = prepare(spec, root)
     save_spec(spec, root)
@@ -115,10 +121,10 @@ def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None
         from cdm_console.studies.tune import tune
 
         recorder = Recorder(spec, rows, spec.tuning.budget, root, on_row)
-        tune(spec, lambda points: evaluate_points(client, spec, points, recorder), rows)
+        tune(spec, lambda points: evaluate_points(client, spec, points, recorder, stop), rows)
     else:
         planned = planned_points(spec)
         recorder = Recorder(spec, rows, len(planned), root, on_row)
-        evaluate_points(client, spec, [(run, values) for run, values in planned if run not in rows], recorder)
+        evaluate_points(client, spec, [(run, values) for run, values in planned if run not in rows], recorder, stop)
     return [rows[run] for run in sorted(rows)]
 
