@@ -64,6 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--study", action="store_true",
+                       help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -171,7 +173,13 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`)."""
+    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`),
+    or with --study the runs/s of a study grid on 1 and 2 Dask workers."""
+    if args.study:
+        from cdm_console.studies.bench import bench_study
+
+        bench_study()
+        return 0
     from cdm_console.bench.command import cmd_bench as bench
 
     return bench(args)
