@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -21,6 +22,8 @@ from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
 PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
+TOKEN_ENV, OBSERVER_TOKEN_ENV = "CDM_CONSOLE_TOKEN", "CDM_CONSOLE_OBSERVER_TOKEN"
+"""Environment variables `serve` takes its tokens from when --token / --observer-token are not given."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -71,13 +74,27 @@ def _add_serve_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)
     parser.add_argument("--controller", default=None)
+    parser.add_argument("--token", default=os.environ.get(TOKEN_ENV) or None,
+                        help=f"operator token (default ${TOKEN_ENV}, or random); required off loopback")
+    parser.add_argument("--observer-token", default=os.environ.get(OBSERVER_TOKEN_ENV) or None,
+                        help=f"observer token, view only (default ${OBSERVER_TOKEN_ENV}, or random)")
+    parser.add_argument("--require-token", action="store_true", help="require the tokens on loopback too")
+    parser.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
+                        help="another web origin allowed to connect (e.g. https://proxy.lab:443; repeatable)")
+    parser.add_argument("--single-operator", action="store_true",
+                        help="one operator tab steers at a time; the others watch until it hands over")
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
     """Start the console and block."""
+    from cdm_console.console.access import AccessControl
     from cdm_console.console.app import serve
 
-    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller)
+    access = AccessControl(args.host, token=args.token, observer_token=args.observer_token,
+                           require_token=args.require_token, allowed_origins=args.allow_origin,
+                           single_operator=args.single_operator)
+    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller,
+          access=access)
     return 0
 
 

@@ -8,7 +8,7 @@ runtime's own thread and never waits for drawing.
 
 from __future__ import annotations
 
-import ipaddress
+import socket
 import sys
 import threading
 import time
@@ -17,6 +17,7 @@ from collections.abc import Callable
 
 import viser
 
+from cdm_console.console.access import OBSERVER, OPERATOR, AccessControl, url_host
 from cdm_console.console.calibrate_tab import CalibrateTab
 from cdm_console.console.framing import frame_camera
 from cdm_console.console.panels.charts import ChartsPanel
@@ -29,17 +30,9 @@ from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene, urdf_path
 from cdm_console.console.sessions_tab import SessionsTab
 from cdm_console.console.settings import console_settings
+from cdm_console.console.sharing import Sharing
+from cdm_console.console.sharing_panel import SharingPanel
 from cdm_console.registry import RobotKit, get_kit, robot_names
-
-
-def is_loopback(host: str) -> bool:
-    """Whether binding `host` keeps the console private to this machine."""
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
 
 
 class RateMeter:
@@ -75,6 +68,7 @@ class ConsoleApp:
         render_hz: float = 40.0,
         quiet_s: float = 0.2,
         start_paused: bool = False,
+        access: AccessControl | None = None,
     ) -> None:
         self.robot, self.host, self.requested_port = robot, host, port
         self._experiment, self._controller = experiment, controller
@@ -84,6 +78,7 @@ class ConsoleApp:
         self.runtime = Runtime(kit_loader)
         self.runtime.paused = start_paused
         self.settings = console_settings()
+        self.sharing = Sharing(access or AccessControl(host))
         self.scene_rate, self.plot_rate = RateMeter(), RateMeter()
         self.server: viser.ViserServer | None = None
         self.scene: RobotScene | None = None
@@ -101,7 +96,8 @@ class ConsoleApp:
     def start(self) -> ConsoleApp:
         """Build the run, open the server, start the sim thread and the render loop."""
         self.runtime.load(self.robot, self._experiment, self._controller)
-        self.server = viser.ViserServer(host=self.host, port=self.requested_port, label="cdm-console", verbose=False)
+        self.server = self.sharing.start_server(
+            lambda: viser.ViserServer(host=self.host, port=self.requested_port, label="cdm-console", verbose=False))
         self._build_gui(self.server)
         self._frame()
         self.runtime.start()
@@ -131,7 +127,7 @@ class ConsoleApp:
     @property
     def url(self) -> str:
         """Where to point a browser."""
-        return f"http://{self.host}:{self.port}"
+        return f"http://{url_host(self.host)}:{self.port}"
 
     def view_stats(self) -> ViewStats:
         """Measured scene and plot update rates and the number of open tabs."""
@@ -159,12 +155,15 @@ class ConsoleApp:
             self.run_panel.show_links.on_update(self._show_links)
             gui.add_markdown("**Disturb it:** drag the orange ball on the link tip to pull it through a spring; "
                              "the stick obstacle and its break force are in Tune.")
-        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, quiet_s=self._quiet_s)
+        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, quiet_s=self._quiet_s, sharing=self.sharing)
         self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)
+        self.sharing_panel = SharingPanel(self.sharing, gui, status_tab)
+        server.on_client_connect(self.sharing_panel.connected)
+        server.on_client_disconnect(self.sharing_panel.disconnected)
         plots_window = gui.add_panel()
         self.charts = ChartsPanel(gui, plots_window.add_tab("Live plots", viser.Icon.CHART_LINE), self.settings,
                                   self.refuse, quiet_s=self._quiet_s)
@@ -261,13 +260,19 @@ def serve(
     port: int = 8080,
     experiment: str | None = None,
     controller: str | None = None,
+    access: AccessControl | None = None,
 ) -> None:
-    """Run the console until interrupted (Ctrl-C); prints the URL, warns when not bound to loopback."""
-    if not is_loopback(host):
-        print(f"cdm-console: WARNING: listening on {host}: anyone who can reach this machine can steer the "
-              "simulation. Use --host 127.0.0.1 to keep it private.", file=sys.stderr)
-    app = ConsoleApp(robot, host=host, port=port, experiment=experiment, controller=controller).start()
+    """Run the console until interrupted (Ctrl-C); prints the URL (with the tokens' links when they are needed)."""
+    access = access or AccessControl(host)
+    app = ConsoleApp(robot, host=host, port=port, experiment=experiment, controller=controller,
+                     access=access).start()
     print(f"cdm-console: serving {robot} at {app.url} (Ctrl-C to stop)", flush=True)
+    if access.required:
+        shown = socket.gethostname() if host in ("0.0.0.0", "::") else None
+        print(f"cdm-console: listening on {host}: every connection needs a token; the operator link steers, "
+              "the observer link only watches (print or rotate them from the console).", file=sys.stderr)
+        print(f"cdm-console: operator link: {access.link(OPERATOR, shown)}", flush=True)
+        print(f"cdm-console: observer link: {access.link(OBSERVER, shown)}", flush=True)
     try:
         while True:
             time.sleep(1.0)

@@ -21,8 +21,8 @@ from cdm_console.params import Param, ParamError
 CLAMP_ECHO_S = 2.0
 """How long after a refusal a bound arriving from the same widget is taken as the box's clamp."""
 
-Apply = Callable[[str, Any], Any]
-"""Validate and store a value; returns the stored value or raises ParamError."""
+Apply = Callable[[str, Any, "viser.ClientHandle | None"], Any]
+"""Validate and store a value asked for by a client (None: the server); returns it as stored or raises ParamError."""
 Refused = Callable[[str, "viser.ClientHandle | None"], None]
 """Show a refusal message (to the client that typed it, when known)."""
 
@@ -160,7 +160,7 @@ class ParamWidgets:
             self.show(name, value)  # a clamp echo held back by `_is_blur_clamp`: put the widget right
             return
         try:
-            stored = self._apply(name, value)
+            stored = self._apply(name, value, client)
         except ParamError as error:
             self._refused[name] = time.monotonic()
             self._on_refused(f"Refused: {error}. Kept {self.values[name]!r}.", client)

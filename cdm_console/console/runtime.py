@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from cdm_console.console.change_authors import ChangeAuthors
 from cdm_console.console.history import SignalHistory
 from cdm_console.console.results import RunResult, score
 from cdm_console.params import require_choice
@@ -93,6 +94,8 @@ class Runtime:
         self.fault = ""
         self.loop_at_end = False
         self.speed: float | None = 1.0
+        self.authors = ChangeAuthors()
+        """Who asked for each logged parameter change of the current run."""
         self.calibrations: dict[str, str] = {}
         """Robot -> knowledge mode for its next build (`kit.build(calibration=...)`); "none" if absent."""
         self.drag_target: np.ndarray | None = None
@@ -140,6 +143,7 @@ class Runtime:
         first = sim.snapshot()
         with self.lock:
             self.kit, self.sim, self.spec = kit, sim, spec
+            self.authors = ChangeAuthors()
             self.history = SignalHistory([*names, *first.signals])
             self._restart_clock()
             self._sample(first)
@@ -376,6 +380,7 @@ class Runtime:
             self._fail(f"reset raised {type(error).__name__}: {error}")
             return
         self.history.clear()
+        self.authors.restart()
         self._restart_clock()
         self._sample_now(after_step=False)
 
@@ -396,12 +401,13 @@ class Runtime:
             self.speed = speed
             self._anchor = None
 
-    def set_param(self, name: str, value: Any) -> Any:
-        """Validate and queue a parameter change (applies at the next tick); raises ParamError."""
+    def set_param(self, name: str, value: Any, *, by: dict[str, Any] | None = None) -> Any:
+        """Validate and queue a parameter change (applies at the next tick), asked for `by` whom; raises ParamError."""
         with self.lock:
             assert self.sim is not None
             count = len(self.sim.param_changes())
             stored = self.sim.set_param(name, value)
+            self.authors.queued(name, by)
             running = not (self.paused or self.finished or self.fault)
             if running and self.sim.params.declaration(name).live:
                 self._pending_change = (time.perf_counter(), count)
@@ -416,6 +422,13 @@ class Runtime:
             self.drag_target = None
 
     # ----------------------------------------------------------------- reading
+
+    def change_author(self, index: int) -> dict[str, Any] | None:
+        """Who asked for the change at `index` of the run's parameter-change log (None: unknown or the server)."""
+        with self.lock:
+            if self.sim is not None:
+                self.authors.sync(self.sim.param_changes())
+            return self.authors.author(index)
 
     def status(self) -> RunStatus:
         """A consistent copy of the state shown by the panels."""

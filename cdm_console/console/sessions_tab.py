@@ -185,7 +185,8 @@ class SessionsTab:
                 if sim is None:
                     raise SessionError("no run to record")
                 name = name or default_name(sim.robot, sim.experiment_name)
-                self.writer = SessionWriter.open(sim, name, root=self._root, force=force)
+                self.writer = SessionWriter.open(sim, name, root=self._root, force=force,
+                                                 authors=self._runtime.change_author)
             self._record_wall = time.monotonic()
             self.record.label = "Stop recording"
             self.record.icon = viser.Icon.PLAYER_STOP

@@ -108,7 +108,9 @@ def cmd_show(args: argparse.Namespace) -> int:
         print(f"  {name} = {value}")
     print(f"live changes: {len(s.param_changes) or 'none'}")
     for c in s.param_changes:
-        print(f"  t = {c['t']:.3f} s: {c['name']} = {c['value']}")
+        by = c.get("by")
+        who = f" (by client {by['client']}, {by['role']}, {by['address']})" if by else ""
+        print(f"  t = {c['t']:.3f} s: {c['name']} = {c['value']}{who}")
     print("metrics:" if m.get("metrics") else "metrics: none (the session was not closed)")
     for name, value in (m.get("metrics") or {}).items():
         print(f"  {name}: {value}")

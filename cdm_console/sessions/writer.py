@@ -13,6 +13,7 @@ from __future__ import annotations
 import datetime as dt
 import shutil
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +33,9 @@ from cdm_console.sessions.frames import FrameBuffer
 from cdm_console.sessions.store import META_FILE, SessionError, session_dir
 from cdm_console.sim.simulation import Simulation
 
+Authors = Callable[[int], "dict[str, Any] | None"]
+"""Who asked for the change at an index of the run's parameter-change log (None: unknown)."""
+
 
 def _utc_now() -> str:
     return dt.datetime.now(dt.UTC).isoformat(timespec="milliseconds")
@@ -45,8 +49,10 @@ def _row_values(rows: dict[str, np.ndarray]) -> np.ndarray:
 class SessionWriter:
     """One session being recorded from one simulation; open with `SessionWriter.open`."""
 
-    def __init__(self, sim: Simulation, path: Path, *, flush_interval_s: float, frame_interval_s: float) -> None:
+    def __init__(self, sim: Simulation, path: Path, *, flush_interval_s: float, frame_interval_s: float,
+                 authors: Authors | None = None) -> None:
         self.sim = sim
+        self._authors = authors
         self.path = path
         self.flush_interval_s = flush_interval_s
         self.frame_interval_s = frame_interval_s
@@ -102,6 +108,7 @@ class SessionWriter:
         force: bool = False,
         flush_interval_s: float = 0.5,
         frame_interval_s: float = 0.02,
+        authors: Authors | None = None,
     ) -> SessionWriter:
         """Start recording `sim` as session `name`; refuses an existing name unless `force`."""
         path = session_dir(name, root)
@@ -112,7 +119,7 @@ class SessionWriter:
                 raise SessionError(f"{path} exists and is not a session; refusing to overwrite it")
             shutil.rmtree(path)
         (path / CHUNKS_DIR).mkdir(parents=True)
-        return cls(sim, path, flush_interval_s=flush_interval_s, frame_interval_s=frame_interval_s)
+        return cls(sim, path, flush_interval_s=flush_interval_s, frame_interval_s=frame_interval_s, authors=authors)
 
     @property
     def elapsed_s(self) -> float:
@@ -163,10 +170,11 @@ class SessionWriter:
         """Write what was taken since the last chunk as a new chunk (and session.yaml if parameters changed)."""
         self._last_flush_wall = time.monotonic()
         self._last_flush_t = self.sim.t
-        changes = self.sim.param_changes()[self._change_next :]
+        first = self._change_next
+        changes = self.sim.param_changes()[first:]
         if changes:
             self._change_next += len(changes)
-            self.meta["param_changes"] += [{"t": float(t), "name": n, "value": plain(v)} for t, n, v in changes]
+            self.meta["param_changes"] += [self._change(first + i, t, n, v) for i, (t, n, v) in enumerate(changes)]
             write_yaml_atomic(self.path / META_FILE, self.meta)
         arrays = self._frames.take_arrays()
         if self._pending:
@@ -179,6 +187,12 @@ class SessionWriter:
         self._chunk_index += 1
         self._rows_written += sum(len(p["t"]) for p in self._pending)
         self._pending = []
+
+    def _change(self, index: int, t: float, name: str, value: Any) -> dict[str, Any]:
+        """One live change as stored: sim time, name, value, and who asked for it when known (`by`)."""
+        entry = {"t": float(t), "name": name, "value": plain(value)}
+        by = None if self._authors is None else self._authors(index)
+        return entry if by is None else {**entry, "by": plain(by)}
 
     def close(self, complete: bool = True, *, ended_by: str = "close") -> Path:
         """Take the last rows, write them and finish the metadata; returns the session folder."""

@@ -9,7 +9,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from cdm_console.console.app import ConsoleApp, is_loopback
+from cdm_console.console.access import is_loopback
+from cdm_console.console.app import ConsoleApp
 
 from .conftest import wait_until
 

@@ -22,7 +22,8 @@ class ChartsPanel:
         self._settings = settings
         plot_params = [p for p in settings.declarations.values() if p.group == "plots"]
         with container:
-            self.settings = ParamWidgets(gui, plot_params, settings.values, settings.set, on_refused,
+            self.settings = ParamWidgets(gui, plot_params, settings.values,
+                                         lambda name, value, _client: settings.set(name, value), on_refused,
                                          quiet_s=quiet_s, group_folders=False)
         self.plots: PlotPanel | None = None
 

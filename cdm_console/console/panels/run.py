@@ -50,7 +50,7 @@ class RunPanel:
                    "Step": self._runtime.step_once, "Reset": self._runtime.reset}
         actions[button]()
 
-    def _set_setting(self, name: str, value: object) -> object:
+    def _set_setting(self, name: str, value: object, _client: viser.ClientHandle | None = None) -> object:
         stored = self._settings.set(name, value)
         if name == "speed":
             self._runtime.set_speed(speed_factor(stored))

@@ -1,0 +1,114 @@
+"""The only places the console reaches into viser's server; each is checked by tests/console/test_viser_hooks.py.
+
+viser 1.1 has no public hook to decide on an HTTP request or a websocket handshake before it is
+served, nor to drop a client's message before viser applies it to the shared GUI. The console's
+access control needs both, so this module provides them on top of viser's internals — and fails
+loudly (RuntimeError naming this file) when those internals are not where they were.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import inspect
+import threading
+from collections.abc import Callable
+from typing import Any
+
+import viser
+import websockets.asyncio.server as ws_server
+from websockets.asyncio.server import ServerConnection
+from websockets.http11 import Request, Response
+
+ViserResponse = Callable[[], "Response | None"]
+"""viser's own answer to the request being decided (the page, an asset, or None to go on with a handshake)."""
+RequestHook = Callable[[ServerConnection, Request, ViserResponse], "Response | None"]
+"""Decides an HTTP request or websocket handshake: a Response refuses or answers it, None lets it through."""
+MessageFilter = Callable[[int, Any], bool]
+"""Whether a message from client `id` may reach viser's shared handlers."""
+
+_CONSTRUCT_LOCK = threading.Lock()
+
+
+class ViserInternalsChanged(RuntimeError):
+    """viser no longer has the internals this module relies on."""
+
+    def __init__(self, what: str) -> None:
+        super().__init__(f"viser {viser.__version__}: {what}; cdm_console/console/viser_hooks.py needs updating")
+
+
+def start_server(make: Callable[[], viser.ViserServer], hook: RequestHook) -> viser.ViserServer:
+    """Build a viser server (with `make`) whose every HTTP request and websocket handshake first goes through `hook`.
+
+    viser opens its server with `websockets.asyncio.server.serve(..., process_request=...)` from a
+    background thread that the constructor waits for, so the hook is composed in by wrapping
+    `serve` for the duration of the constructor only (under a lock; restored afterwards).
+    """
+    original = ws_server.serve
+    composed_for: list[object] = []
+
+    class HookedServe(original):  # type: ignore[misc, valid-type]
+        def __init__(self, *args: Any, process_request: Any = None, **kwargs: Any) -> None:
+            def decide(connection: ServerConnection, request: Request) -> Response | None:
+                return hook(connection, request, lambda: None if process_request is None
+                            else process_request(connection, request))
+
+            composed_for.append(process_request)
+            super().__init__(*args, process_request=decide, **kwargs)
+
+    with _CONSTRUCT_LOCK:
+        ws_server.serve = HookedServe
+        try:
+            server = make()
+        finally:
+            ws_server.serve = original
+    if not composed_for:
+        server.stop()
+        raise ViserInternalsChanged("the server was not opened through websockets.asyncio.server.serve")
+    return server
+
+
+def filter_messages(server: viser.ViserServer, allow: MessageFilter) -> None:
+    """Drop every message from a client that `allow(client_id, message)` refuses, before viser's shared
+    handlers (GUI, scene) see it. A client's own handlers (its camera, its client-scoped GUI) still run."""
+    websock = getattr(server, "_websock_server", None)
+    original = getattr(websock, "_handle_incoming_message", None)
+    if original is None or not inspect.iscoroutinefunction(original):
+        raise ViserInternalsChanged("the server has no coroutine _websock_server._handle_incoming_message")
+
+    async def filtered(client_id: int, message: Any) -> None:
+        if allow(client_id, message):
+            await original(client_id, message)
+
+    websock._handle_incoming_message = filtered
+
+
+def connection_of(server: viser.ViserServer, client_id: int) -> ServerConnection | None:
+    """The websocket connection of a connected client (None once it is gone)."""
+    live = getattr(server._websock_server, "_live_connections", None)
+    if not isinstance(live, dict):
+        raise ViserInternalsChanged("the server keeps no _websock_server._live_connections")
+    return live.get(client_id)
+
+
+def close_connection(server: viser.ViserServer, client_id: int, code: int, reason: str) -> None:
+    """Close one client's websocket from any thread (its tab shows viser's reconnect screen)."""
+    connection = connection_of(server, client_id)
+    loop = server._websock_server._background_event_loop
+    if connection is not None and loop is not None:
+        asyncio.run_coroutine_threadsafe(connection.close(code, reason), loop)
+
+
+def gui_handle(server: viser.ViserServer, uuid: str) -> Any | None:
+    """The shared GUI input handle a GuiUpdateMessage is addressed to (None if unknown or removed)."""
+    handles = getattr(server.gui, "_gui_input_handle_from_uuid", None)
+    if not isinstance(handles, dict):
+        raise ViserInternalsChanged("the GUI keeps no _gui_input_handle_from_uuid")
+    return handles.get(uuid)
+
+
+def handle_uuid(handle: Any) -> str:
+    """The id viser gives a widget, which is also its DOM id in the browser."""
+    uuid = getattr(getattr(handle, "_impl", None), "uuid", None)
+    if not isinstance(uuid, str):
+        raise ViserInternalsChanged("a GUI handle has no _impl.uuid")
+    return uuid

@@ -1,0 +1,98 @@
+"""The console's reach into viser's internals (cdm_console/console/viser_hooks.py) still finds what it needs.
+
+If a viser upgrade moves any of it, these tests fail by name, rather than access control quietly
+letting every request and message through.
+"""
+
+from __future__ import annotations
+
+import http
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from types import SimpleNamespace
+
+import pytest
+import viser
+import websockets.asyncio.server as ws_server
+from websockets.datastructures import Headers
+from websockets.http11 import Response
+
+from cdm_console.console import viser_hooks
+from cdm_console.console.viser_hooks import ViserInternalsChanged
+
+from .conftest import wait_until
+from .ws_client import hello, open_raw, press
+
+SEEN: list[str] = []
+
+
+def refuse_secret(connection, request, viser_response):
+    """Refuses /secret, lets everything else through to viser, notes what it decided."""
+    SEEN.append(request.path)
+    if request.path.startswith("/secret"):
+        return Response(http.HTTPStatus.FORBIDDEN, "Forbidden", Headers({"Content-Length": "0"}), b"")
+    return viser_response()
+
+
+@pytest.fixture
+def server() -> Iterator[viser.ViserServer]:
+    original = ws_server.serve
+    hooked = viser_hooks.start_server(lambda: viser.ViserServer(host="127.0.0.1", port=0, verbose=False),
+                                      refuse_secret)
+    assert ws_server.serve is original, "websockets' serve must be restored after the constructor"
+    yield hooked
+    hooked.stop()
+
+
+def test_every_http_request_and_handshake_goes_through_the_hook(server: viser.ViserServer) -> None:
+    url = f"http://127.0.0.1:{server.get_port()}"
+    with urllib.request.urlopen(url + "/", timeout=10) as page:
+        assert page.status == 200 and b"<html" in page.read(2000)
+    with pytest.raises(urllib.error.HTTPError) as refused:
+        urllib.request.urlopen(url + "/secret", timeout=10)
+    assert refused.value.code == 403
+    with open_raw(url + "/?ws=1"):
+        pass
+    assert {"/", "/secret", "/?ws=1"} <= set(SEEN)
+
+
+def test_messages_are_filtered_and_clients_found(server: viser.ViserServer) -> None:
+    button = server.gui.add_button("Press")
+    pressed: list[int] = []
+    button.on_click(lambda event: pressed.append(event.client_id))
+    refused: list[str] = []
+
+    def allow(client_id: int, message: object) -> bool:
+        """The first press is dropped, everything else goes through."""
+        if type(message).__name__ == "GuiUpdateMessage" and not refused:
+            refused.append(type(message).__name__)
+            return False
+        return True
+
+    viser_hooks.filter_messages(server, allow)
+    assert viser_hooks.gui_handle(server, viser_hooks.handle_uuid(button)) is button
+    with open_raw(f"http://127.0.0.1:{server.get_port()}") as ws:
+        hello(ws)
+        wait_until(lambda: len(server.get_clients()) == 1)
+        client_id = next(iter(server.get_clients()))
+        assert viser_hooks.connection_of(server, client_id) is not None
+        press(ws, button)
+        wait_until(lambda: refused)
+        press(ws, button)
+        wait_until(lambda: pressed)
+        assert pressed == [client_id] and refused == ["GuiUpdateMessage"]
+        viser_hooks.close_connection(server, client_id, 4403, "bye")
+        wait_until(lambda: not server.get_clients())
+
+
+def test_missing_internals_fail_loudly() -> None:
+    bare = SimpleNamespace(_websock_server=SimpleNamespace(), gui=SimpleNamespace())
+    with pytest.raises(ViserInternalsChanged, match=r"viser_hooks\.py needs updating"):
+        viser_hooks.filter_messages(bare, lambda *_: True)
+    with pytest.raises(ViserInternalsChanged):
+        viser_hooks.connection_of(bare, 0)
+    with pytest.raises(ViserInternalsChanged):
+        viser_hooks.gui_handle(bare, "x")
+    with pytest.raises(ViserInternalsChanged):
+        viser_hooks.handle_uuid(object())
