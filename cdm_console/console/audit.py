@@ -92,10 +92,16 @@ def control_action(handle: Any, value: Any) -> str | None:
     if isinstance(handle, viser.GuiButtonHandle):
         return f"pressed {handle.label}"
     if isinstance(handle, viser.GuiButtonGroupHandle):
-        return f"pressed {handle.label}: {value}"
+        return f"pressed {handle.label}: {_short(value)}"
     if isinstance(handle, viser.GuiDropdownHandle | viser.GuiCheckboxHandle) and value != handle.value:
-        return f"set {handle.label} to {value}"
+        return f"set {handle.label} to {_short(value)}"
     return None
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    """A client-sent value as the log shows it: never longer than `limit` characters."""
+    text = str(value)
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 def audit_markdown(events: list[AuditEvent], shown: int = 12) -> str:

@@ -8,6 +8,7 @@ records every steering action of those tabs in the `AuditLog`.
 from __future__ import annotations
 
 import threading
+import time
 from collections import Counter
 from collections.abc import Callable
 from typing import Any
@@ -23,6 +24,8 @@ READ_ONLY_MESSAGES = frozenset(
 """What a tab that does not steer may still send: its own camera and answers to the server's requests."""
 NEVER_ACCEPTED = frozenset({"ShareUrlRequest", "ShareUrlDisconnect"})
 """Refused from every tab: opening a public share tunnel is not something the console offers."""
+REFUSAL_AUDIT_PERIOD_S = 1.0
+"""At most one refused attempt per tab and period goes to the audit (a flooding client must not drown it)."""
 REVOKED_CODE = 4403
 """Websocket close code for a tab whose token was rotated away."""
 
@@ -37,6 +40,7 @@ class Sharing:
         self.refused: Counter[int] = Counter()
         """How many messages each client sent that were dropped (it does not steer, or asked for a share link)."""
         self._refused_lock = threading.Lock()
+        self._refusal_audited: dict[int, float] = {}
 
     def start_server(self, make: Callable[[], viser.ViserServer]) -> viser.ViserServer:
         """Open the server (with `make`) behind the access rules, with the message policy installed."""
@@ -80,14 +84,28 @@ class Sharing:
         kind = type(message).__name__
         steers = self.role(client_id) == OPERATOR
         if kind in NEVER_ACCEPTED or not (steers or kind in READ_ONLY_MESSAGES):
-            with self._refused_lock:
-                self.refused[client_id] += 1
+            self._refuse(client_id, message)
             return False
         if steers:
-            self._audit(client_id, message)
+            action = self._action(message)
+            if action is not None:
+                self.audit.record(self.actor(client_id), action)
         return True
 
-    def _audit(self, client_id: int, message: Any) -> None:
+    def _refuse(self, client_id: int, message: Any) -> None:
+        """Count a dropped message; audit the attempt (rate-limited per tab) when it was a control."""
+        now = time.monotonic()
+        with self._refused_lock:
+            self.refused[client_id] += 1
+            due = now - self._refusal_audited.get(client_id, -float("inf")) >= REFUSAL_AUDIT_PERIOD_S
+        action = self._action(message) if due else None
+        if action is not None:
+            with self._refused_lock:
+                self._refusal_audited[client_id] = now
+            self.audit.record(self.actor(client_id), f"refused (does not steer): {action}")
+
+    def _action(self, message: Any) -> str | None:
+        """What a message does to the run, in words (None: nothing the audit records)."""
         assert self.server is not None
         kind = type(message).__name__
         action = None
@@ -96,8 +114,9 @@ class Sharing:
             action = None if handle is None else control_action(handle, message.updates["value"])
         elif kind == "SceneNodeDragMessage" and message.phase in ("start", "end"):
             action = f"{'started' if message.phase == 'start' else 'stopped'} dragging {message.name}"
-        if action is not None:
-            self.audit.record(self.actor(client_id), action)
+        elif kind in NEVER_ACCEPTED:
+            action = "asked for a public share link"
+        return action
 
     # ----------------------------------------------------------------- tokens
 

@@ -137,5 +137,7 @@ def test_an_observer_changes_nothing_and_the_operator_steers(shared: ConsoleApp)
         wait_until(lambda: shared.runtime.sim.params.values["amplitude"] == 33.0)
     actions = [(e.actor.role, e.action) for e in shared.sharing.audit.events()]
     assert ("operator", "pressed Run: Start") in actions and ("operator", "set amplitude = 33.0") in actions
-    assert all(role == "operator" for role, _ in actions)
+    refused = [action for role, action in actions if role == "observer"]
+    assert refused[0] == "refused (does not steer): pressed Run: Start"
+    assert all(action.startswith("refused") for action in refused)
     assert np.isfinite(shared.runtime.sim.t)
