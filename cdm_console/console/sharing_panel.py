@@ -42,6 +42,10 @@ class TabPanel:
     client: viser.ClientHandle
     role: str | None = None
     handles: list[Any] = field(default_factory=list)
+    take: Any = None
+    """The "Take control" button (single-operator mode, while another tab steers)."""
+    answer: Any = None
+    """The "Hand over" / "Keep control" buttons of a pending request (on the tab that steers)."""
 
 
 class SharingPanel:
@@ -91,7 +95,7 @@ class SharingPanel:
             return
         for handle in tab.handles:
             handle.remove()
-        tab.role, tab.handles = role, []
+        tab.role, tab.handles, tab.take = role, [], None
         gui = tab.client.gui
         tab.handles.append(gui.add_markdown(ROLE_TEXT.get(role or "", "**Not connected**")))
         keep = None
@@ -99,6 +103,7 @@ class SharingPanel:
             take = gui.add_button("Take control", icon=viser.Icon.HAND_GRAB)
             take.on_click(lambda _: self._ask_for_control(client_id))
             tab.handles.append(take)
+            tab.take = take
             keep = viser_hooks.handle_uuid(take)
         if role != OPERATOR:
             tab.handles.append(gui.add_html(read_only_style(keep)))
@@ -143,10 +148,12 @@ class SharingPanel:
                 holder.client.gui.add_markdown(f"Client {actor.client} ({actor.address}) asks to take control.")
                 answer = holder.client.gui.add_button_group("Answer", ("Hand over", "Keep control"))
             answer.on_click(lambda event: self._answer(modal, holder, client_id, event.target.value))
+            holder.answer = answer
 
     def _answer(self, modal: Any, holder: TabPanel, asker_id: int, button: str) -> None:
         modal.close()
         with self._lock:
+            holder.answer = None
             access = self._sharing.access
             asker = self._tabs.get(asker_id)
             if button != "Hand over" or asker is None or access.holder != holder.client.client_id:

@@ -17,6 +17,7 @@ from websockets.exceptions import InvalidStatus
 
 from cdm_console.console.access import OBSERVER, OPERATOR, AccessControl, is_loopback, normalised_origin
 from cdm_console.console.app import ConsoleApp
+from cdm_console.sessions.session import load_session
 
 from .conftest import load_kit, wait_until
 from .ws_client import hello, open_raw, press, send
@@ -141,3 +142,23 @@ def test_an_observer_changes_nothing_and_the_operator_steers(shared: ConsoleApp)
     assert refused[0] == "refused (does not steer): pressed Run: Start"
     assert all(action.startswith("refused") for action in refused)
     assert np.isfinite(shared.runtime.sim.t)
+
+
+def test_a_recorded_session_names_who_changed_each_parameter(shared: ConsoleApp, tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("CDM_CONSOLE_SESSIONS", str(tmp_path))
+    assert shared.tune.widgets is not None
+    amplitude = shared.tune.widgets.handles["amplitude"]
+    with open_raw(shared.sharing.access.link(OPERATOR), origin=own_origin(shared)) as operator:
+        hello(operator)
+        wait_until(lambda: len(shared.server.get_clients()) == 1)
+        (client_id,) = shared.server.get_clients()
+        shared.sessions.start_recording("who")
+        shared.runtime.resume()
+        press(operator, amplitude, 33.0)
+        wait_until(lambda: shared.runtime.sim.param_changes())
+        shared.runtime.set_param("load_mass", 0.5)  # the server's own change: nobody to name
+        wait_until(lambda: len(shared.runtime.sim.param_changes()) == 2)
+        shared.sessions.stop_recording()
+    changes = load_session("who", tmp_path).param_changes
+    assert [(c["name"], c.get("by")) for c in changes] == [
+        ("amplitude", {"client": client_id, "role": "operator", "address": "127.0.0.1"}), ("load_mass", None)]
