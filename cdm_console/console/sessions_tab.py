@@ -24,7 +24,7 @@ from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene
 from cdm_console.sessions.exporters import export
 from cdm_console.sessions.replay import SPEED_RANGE, Replay
-from cdm_console.sessions.session import Session, load_session
+from cdm_console.sessions.session import Session, change_line, load_session
 from cdm_console.sessions.store import SessionError, remove_session, session_names
 from cdm_console.sessions.writer import SessionWriter
 
@@ -36,6 +36,10 @@ NONE = "(none)"
 def default_name(robot: str, experiment: str) -> str:
     """A fresh, valid session name: robot-experiment-UTC time."""
     return f"{robot}-{experiment}-{dt.datetime.now(dt.UTC):%Y%m%d-%H%M%S}"
+
+
+SUMMARY_CHANGES = 5
+"""How many of a session's latest live changes its summary lists (with who asked for each)."""
 
 
 def session_summary(session: Session) -> str:
@@ -51,6 +55,7 @@ def session_summary(session: Session) -> str:
     shown = [f"{k} = {v:.4g}" for k, v in metrics.items() if isinstance(v, float)][:4]
     if shown:
         lines.append("; ".join(shown))
+    lines += [change_line(c) for c in session.param_changes[-SUMMARY_CHANGES:]]
     return "  \n".join(lines)
 
 

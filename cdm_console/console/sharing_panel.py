@@ -46,6 +46,8 @@ class TabPanel:
     """The "Take control" button (single-operator mode, while another tab steers)."""
     answer: Any = None
     """The "Hand over" / "Keep control" buttons of a pending request (on the tab that steers)."""
+    links: Any = None
+    """The operator's "Show links" / "Rotate tokens" buttons (when tokens are in use)."""
 
 
 class SharingPanel:
@@ -90,12 +92,15 @@ class SharingPanel:
         tab = self._tabs.get(client_id)
         if tab is None:
             return
+        access = self._sharing.access
+        if not (access.required or access.single_operator):
+            return  # a private console (loopback, no tokens): every tab steers and nothing needs saying
         role = self._sharing.role(client_id)
         if role == tab.role and tab.handles:
             return
         for handle in tab.handles:
             handle.remove()
-        tab.role, tab.handles, tab.take = role, [], None
+        tab.role, tab.handles, tab.take, tab.links = role, [], None, None
         gui = tab.client.gui
         tab.handles.append(gui.add_markdown(ROLE_TEXT.get(role or "", "**Not connected**")))
         keep = None
@@ -107,10 +112,11 @@ class SharingPanel:
             keep = viser_hooks.handle_uuid(take)
         if role != OPERATOR:
             tab.handles.append(gui.add_html(read_only_style(keep)))
-        elif self._sharing.access.required:
+        elif access.required:
             links = gui.add_button_group("Links", ("Show links", "Rotate tokens"))
             links.on_click(lambda event: self._links(client_id, event.target.value))
             tab.handles.append(links)
+            tab.links = links
 
     def _links(self, client_id: int, button: str) -> None:
         tab = self._tabs.get(client_id)

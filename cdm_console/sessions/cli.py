@@ -14,7 +14,7 @@ from pathlib import Path
 
 from cdm_console.sessions.compare import compare, format_comparison
 from cdm_console.sessions.exporters import EXPORTERS, export
-from cdm_console.sessions.session import Session, list_sessions, load_session
+from cdm_console.sessions.session import Session, change_line, list_sessions, load_session
 from cdm_console.sessions.store import SessionError, remove_session, sessions_root
 
 
@@ -108,9 +108,7 @@ def cmd_show(args: argparse.Namespace) -> int:
         print(f"  {name} = {value}")
     print(f"live changes: {len(s.param_changes) or 'none'}")
     for c in s.param_changes:
-        by = c.get("by")
-        who = f" (by client {by['client']}, {by['role']}, {by['address']})" if by else ""
-        print(f"  t = {c['t']:.3f} s: {c['name']} = {c['value']}{who}")
+        print(f"  {change_line(c)}")
     print("metrics:" if m.get("metrics") else "metrics: none (the session was not closed)")
     for name, value in (m.get("metrics") or {}).items():
         print(f"  {name}: {value}")

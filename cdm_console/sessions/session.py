@@ -57,7 +57,7 @@ class Session:
 
     @property
     def param_changes(self) -> list[dict[str, Any]]:
-        """Live parameter changes during the recording: dicts with t, name, value."""
+        """Live parameter changes during the recording: dicts with t, name, value (and `by`, who asked, when known)."""
         return list(self.meta.get("param_changes") or [])
 
     def changes_between(self, t_from: float | None = None, t_to: float | None = None) -> list[dict[str, Any]]:
@@ -126,3 +126,10 @@ def _read_chunks(path: Path, times_only: bool) -> tuple[list[dict[str, np.ndarra
 def list_sessions(root: str | Path | None = None) -> list[Session]:
     """Every stored session with its metadata and times only (sorted by name)."""
     return [load_session(name, root, times_only=True) for name in session_names(root)]
+
+
+def change_line(change: dict[str, Any]) -> str:
+    """One live change in words: when, what, and who asked for it when the recording knows."""
+    by = change.get("by")
+    who = f" (by client {by['client']}, {by['role']}, {by['address']})" if isinstance(by, dict) else ""
+    return f"t = {change['t']:.3f} s: {change['name']} = {change['value']}{who}"

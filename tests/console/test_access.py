@@ -17,6 +17,7 @@ from websockets.exceptions import InvalidStatus
 
 from cdm_console.console.access import OBSERVER, OPERATOR, AccessControl, is_loopback, normalised_origin
 from cdm_console.console.app import ConsoleApp
+from cdm_console.console.sessions_tab import session_summary
 from cdm_console.sessions.session import load_session
 
 from .conftest import load_kit, wait_until
@@ -159,6 +160,30 @@ def test_a_recorded_session_names_who_changed_each_parameter(shared: ConsoleApp,
         shared.runtime.set_param("load_mass", 0.5)  # the server's own change: nobody to name
         wait_until(lambda: len(shared.runtime.sim.param_changes()) == 2)
         shared.sessions.stop_recording()
-    changes = load_session("who", tmp_path).param_changes
-    assert [(c["name"], c.get("by")) for c in changes] == [
+    session = load_session("who", tmp_path)
+    assert [(c["name"], c.get("by")) for c in session.param_changes] == [
         ("amplitude", {"client": client_id, "role": "operator", "address": "127.0.0.1"}), ("load_mass", None)]
+    assert f"amplitude = 33.0 (by client {client_id}, operator, 127.0.0.1)" in session_summary(session)
+
+
+def test_rotating_the_tokens_disconnects_the_old_links_but_not_the_operator_who_rotated(shared: ConsoleApp) -> None:
+    access, panel, origin = shared.sharing.access, shared.sharing_panel, own_origin(shared)
+    old_operator, old_observer = access.link(OPERATOR), access.link(OBSERVER)
+    with open_raw(old_operator, origin=origin) as operator, open_raw(old_observer, origin=origin) as observer:
+        hello(operator)
+        wait_until(lambda: len(panel._tabs) == 1)
+        (operator_id,) = panel._tabs
+        wait_until(lambda: panel._tabs[operator_id].links is not None)
+        hello(observer)
+        wait_until(lambda: len(panel._tabs) == 2)
+        press(operator, panel._tabs[operator_id].links, "Rotate tokens")
+        wait_until(lambda: list(panel._tabs) == [operator_id])  # the observer was disconnected
+        assert access.link(OPERATOR) != old_operator and access.link(OBSERVER) != old_observer
+        press(operator, shared.run_panel.buttons, "Start")
+        wait_until(lambda: not shared.runtime.paused)
+    for stale in (old_operator, old_observer):
+        with pytest.raises(InvalidStatus):
+            open_raw(stale, origin=origin)
+    with open_raw(access.link(OBSERVER), origin=origin):
+        pass
+    assert "rotated the access tokens (old links no longer work)" in [e.action for e in shared.sharing.audit.events()]
