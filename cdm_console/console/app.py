@@ -158,6 +158,7 @@ class ConsoleApp:
         self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, quiet_s=self._quiet_s, sharing=self.sharing)
         self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
+        self.sharing.detail(self.sessions.actions, lambda _: f"session {self.sessions.choice.value}")
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)

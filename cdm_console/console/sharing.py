@@ -41,6 +41,7 @@ class Sharing:
         """How many messages each client sent that were dropped (it does not steer, or asked for a share link)."""
         self._refused_lock = threading.Lock()
         self._refusal_audited: dict[int, float] = {}
+        self._details: dict[str, Callable[[Any], str]] = {}
 
     def start_server(self, make: Callable[[], viser.ViserServer]) -> viser.ViserServer:
         """Open the server (with `make`) behind the access rules, with the message policy installed."""
@@ -77,6 +78,10 @@ class Sharing:
             self.audit.record(actor, action)
         return actor
 
+    def detail(self, handle: Any, describe: Callable[[Any], str]) -> None:
+        """Say more in the audit about what a control does (e.g. which session a Delete removes)."""
+        self._details[viser_hooks.handle_uuid(handle)] = describe
+
     # ----------------------------------------------------------------- the message policy
 
     def allow(self, client_id: int, message: Any) -> bool:
@@ -111,7 +116,11 @@ class Sharing:
         action = None
         if kind == "GuiUpdateMessage" and "value" in message.updates:
             handle = viser_hooks.gui_handle(self.server, message.uuid)
-            action = None if handle is None else control_action(handle, message.updates["value"])
+            value = message.updates["value"]
+            action = None if handle is None else control_action(handle, value)
+            describe = self._details.get(message.uuid)
+            if action is not None and describe is not None:
+                action = f"{action} ({describe(value)})"
         elif kind == "SceneNodeDragMessage" and message.phase in ("start", "end"):
             action = f"{'started' if message.phase == 'start' else 'stopped'} dragging {message.name}"
         elif kind in NEVER_ACCEPTED:

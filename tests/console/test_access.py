@@ -134,11 +134,13 @@ def test_an_observer_changes_nothing_and_the_operator_steers(shared: ConsoleApp)
     with open_raw(access.link(OPERATOR), origin=own_origin(shared)) as operator:
         hello(operator)
         press(operator, amplitude, 33.0)
+        press(operator, shared.sessions.actions, "Refresh")
         press(operator, shared.run_panel.buttons, "Start")
         wait_until(lambda: not shared.runtime.paused)
         wait_until(lambda: shared.runtime.sim.params.values["amplitude"] == 33.0)
     actions = [(e.actor.role, e.action) for e in shared.sharing.audit.events()]
     assert ("operator", "pressed Run: Start") in actions and ("operator", "set amplitude = 33.0") in actions
+    assert ("operator", "pressed Actions: Refresh (session (none))") in actions
     refused = [action for role, action in actions if role == "observer"]
     assert refused[0] == "refused (does not steer): pressed Run: Start"
     assert all(action.startswith("refused") for action in refused)
