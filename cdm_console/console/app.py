@@ -28,7 +28,7 @@ from cdm_console.console.panels.status import StatusPanel, ViewStats
 from cdm_console.console.panels.tune import TunePanel
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene, urdf_path
-from cdm_console.console.sessions_tab import SessionsTab
+from cdm_console.console.sessions_tab import NONE, SessionsTab
 from cdm_console.console.settings import console_settings
 from cdm_console.console.sharing import Sharing
 from cdm_console.console.sharing_panel import SharingPanel
@@ -162,7 +162,8 @@ class ConsoleApp:
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)
-        self.sharing_panel = SharingPanel(self.sharing, gui, status_tab)
+        self.sharing_panel = SharingPanel(self.sharing, gui, status_tab, sessions_tab,
+                                          lambda: [n for n in self.sessions.choice.options if n != NONE])
         server.on_client_connect(self.sharing_panel.connected)
         server.on_client_disconnect(self.sharing_panel.disconnected)
         plots_window = gui.add_panel()
@@ -251,6 +252,7 @@ class ConsoleApp:
             self.status.refresh(status, self.view_stats())
             self.header.show_clock(status)
             self.presets.refresh()
+            self.sharing_panel.refresh()
             if status.fault and "Stopped" not in self.header.notice:
                 self.report(f"**⚠ Stopped:** {status.fault} — press Reset.")
 

@@ -9,6 +9,7 @@ browser; the server refuses its messages anyway (`Sharing.allow`).
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -48,13 +49,18 @@ class TabPanel:
     """The "Hand over" / "Keep control" buttons of a pending request (on the tab that steers)."""
     links: Any = None
     """The operator's "Show links" / "Rotate tokens" buttons (when tokens are in use)."""
+    sessions: Any = None
+    """The stored sessions' names, for a tab that cannot open the Sessions dropdown."""
 
 
 class SharingPanel:
     """The sharing widgets of every connected tab, and the audit block of the Status tab."""
 
-    def __init__(self, sharing: Sharing, gui: viser.GuiApi, status_tab: viser.GuiTabHandle) -> None:
+    def __init__(self, sharing: Sharing, gui: viser.GuiApi, status_tab: viser.GuiTabHandle,
+                 sessions_tab: viser.GuiTabHandle, session_names: Callable[[], Sequence[str]]) -> None:
         self._sharing = sharing
+        self._sessions_tab = sessions_tab
+        self._session_names = session_names
         self._lock = threading.RLock()
         self._tabs: dict[int, TabPanel] = {}
         with status_tab:
@@ -63,6 +69,18 @@ class SharingPanel:
 
     def _show_audit(self) -> None:
         self.audit_text.content = audit_markdown(self._sharing.audit.events())
+
+    def refresh(self) -> None:
+        """Keep the session list of the tabs that do not steer up to date (called by the render loop)."""
+        text = self._sessions_markdown()
+        with self._lock:
+            for tab in self._tabs.values():
+                if tab.sessions is not None and tab.sessions.content != text:
+                    tab.sessions.content = text
+
+    def _sessions_markdown(self) -> str:
+        names = ", ".join(self._session_names()) or "none"
+        return f"**Stored sessions** (view only): {names}"
 
     # ----------------------------------------------------------------- tabs coming and going
 
@@ -100,7 +118,7 @@ class SharingPanel:
             return
         for handle in tab.handles:
             handle.remove()
-        tab.role, tab.handles, tab.take, tab.links = role, [], None, None
+        tab.role, tab.handles, tab.take, tab.links, tab.sessions = role, [], None, None, None
         gui = tab.client.gui
         tab.handles.append(gui.add_markdown(ROLE_TEXT.get(role or "", "**Not connected**")))
         keep = None
@@ -112,6 +130,9 @@ class SharingPanel:
             keep = viser_hooks.handle_uuid(take)
         if role != OPERATOR:
             tab.handles.append(gui.add_html(read_only_style(keep)))
+            with self._sessions_tab:
+                tab.sessions = gui.add_markdown(self._sessions_markdown())
+            tab.handles.append(tab.sessions)
         elif access.required:
             links = gui.add_button_group("Links", ("Show links", "Rotate tokens"))
             links.on_click(lambda event: self._links(client_id, event.target.value))

@@ -66,6 +66,8 @@ def test_an_observer_cannot_steer_an_operator_does_and_the_audit_shows_both(shar
     tau_m = observer.locator(f'[id="{widget_id(observer, "tau_m [N·m]")}"]')
     assert tau_m.evaluate("e => getComputedStyle(e).pointerEvents") == "none"
     assert shared.runtime.paused and shared.runtime.status().t == 0.0
+    open_tab(observer, "Sessions")  # the list it cannot open as a dropdown is shown as text
+    expect(observer.get_by_text(re.compile(r"\(view only\): "))).to_be_visible(timeout=30_000)
 
     operator = open_as(browser, shared, OPERATOR)
     operator.get_by_role("button", name="Start", exact=True).click()
