@@ -25,7 +25,7 @@ from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene
 from cdm_console.sessions.exporters import export
 from cdm_console.sessions.replay import SPEED_RANGE, Replay
-from cdm_console.sessions.session import Session, load_session
+from cdm_console.sessions.session import Session, change_line, load_session
 from cdm_console.sessions.store import SessionError, remove_session, session_names
 from cdm_console.sessions.writer import SessionWriter
 
@@ -37,6 +37,10 @@ NONE = "(none)"
 def default_name(robot: str, experiment: str) -> str:
     """A fresh, valid session name: robot-experiment-UTC time."""
     return f"{robot}-{experiment}-{dt.datetime.now(dt.UTC):%Y%m%d-%H%M%S}"
+
+
+SUMMARY_CHANGES = 5
+"""How many of a session's latest live changes its summary lists (with who asked for each)."""
 
 
 def session_summary(session: Session) -> str:
@@ -52,6 +56,7 @@ def session_summary(session: Session) -> str:
     shown = [f"{k} = {v:.4g}" for k, v in metrics.items() if isinstance(v, float)][:4]
     if shown:
         lines.append("; ".join(shown))
+    lines += [change_line(c) for c in session.param_changes[-SUMMARY_CHANGES:]]
     return "  \n".join(lines)
 
 
@@ -182,7 +187,8 @@ class SessionsTab:
                 if not force and name in session_names(root=self._root):  # said for the page, not the CLI
                     raise SessionError(f"a session called {name!r} already exists: tick 'Overwrite existing' "
                                        "to replace it, or choose another name")
-                self.writer = SessionWriter.open(sim, name, root=self._root, force=force)
+                self.writer = SessionWriter.open(sim, name, root=self._root, force=force,
+                                                 authors=self._runtime.change_author)
             self._record_wall = time.monotonic()
             self.record.label = "Stop recording"
             self.record.icon = viser.Icon.PLAYER_STOP

@@ -57,7 +57,7 @@ class RunPanel:
             raise ParamError(f"unknown run button {button!r}; the buttons are {', '.join(actions)}")
         actions[button]()
 
-    def _set_setting(self, name: str, value: object) -> object:
+    def _set_setting(self, name: str, value: object, _client: viser.ClientHandle | None = None) -> object:
         stored = self._settings.set(name, value)
         if name == "speed":
             self._runtime.set_speed(speed_factor(stored))

@@ -9,12 +9,14 @@ run's own values (the paper's variant where it sets one).
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import viser
 
 from cdm_console.console.guard import guarded
 from cdm_console.console.param_widgets import ParamWidgets, Refused, param_label
 from cdm_console.console.runtime import Runtime
+from cdm_console.console.sharing import Sharing
 from cdm_console.params import ParamError
 
 EVERYTHING = "all parameters"
@@ -25,13 +27,14 @@ class TunePanel:
     """The generated parameter widgets of the current run, inside one folder that is rebuilt per run."""
 
     def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, runtime: Runtime, on_refused: Refused,
-                 report: Callable[[str], None], *, apply_interval_s: float) -> None:
+                 report: Callable[[str], None], *, apply_interval_s: float, sharing: Sharing | None = None) -> None:
         self._gui = gui
         self._container = container
         self._runtime = runtime
         self._on_refused = on_refused
         self._report = report
         self._apply_interval_s = apply_interval_s
+        self._sharing = sharing
         with container:
             self._intro = gui.add_markdown("")
             self.restore_choice = gui.add_dropdown("Restore", (EVERYTHING,),
@@ -64,14 +67,17 @@ class TunePanel:
         self.restore_choice.options = tuple(self._names)
         self.restore_choice.value = EVERYTHING
         with self._container:
-            self.widgets = ParamWidgets(self._gui, declarations, values, self._runtime.set_param, self._on_refused,
+            self.widgets = ParamWidgets(self._gui, declarations, values, self._apply, self._on_refused,
                                         apply_interval_s=self._apply_interval_s)
 
     def restore(self, choice: str, client: viser.ClientHandle | None = None) -> dict[str, object]:
         """Put the chosen parameter(s) back to the run's own values; show them and say what changed."""
         if choice not in self._names:
             raise ParamError(f"nothing to restore called {choice!r}")
-        restored = self._runtime.restore(self._names[choice])
+        actor = None if self._sharing is None else self._sharing.actor_of(client)
+        restored = self._runtime.restore(self._names[choice], by=None if actor is None else actor.as_dict())
+        if actor is not None and self._sharing is not None and restored:
+            self._sharing.audit.record(actor, f"restored {', '.join(restored)}")
         if self.widgets is not None:
             for name, value in restored.items():
                 self.widgets.show(name, value)
@@ -81,6 +87,14 @@ class TunePanel:
             shown = ", ".join(f"{name} = {value}" for name, value in restored.items())
             self._report(f"Restored {shown}.")
         return restored
+
+    def _apply(self, name: str, value: Any, client: viser.ClientHandle | None) -> Any:
+        """Queue the change for the run, naming who asked for it (in the audit and the session's record)."""
+        actor = None if self._sharing is None else self._sharing.actor_of(client)
+        stored = self._runtime.set_param(name, value, by=None if actor is None else actor.as_dict())
+        if actor is not None and self._sharing is not None:
+            self._sharing.audit.record(actor, f"set {name} = {stored}")
+        return stored
 
     def flush(self) -> None:
         """Commit slider values whose interval has passed."""
