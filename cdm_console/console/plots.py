@@ -45,7 +45,6 @@ class PlotPanel:
         self._max_points = max_points
         self.handles: list[viser.GuiUplotHandle] = []
         self._marks: list[str] = []
-        self.updates = 0
         for spec, (columns, marks) in zip(specs, self.collect(history, window_s, changes), strict=True):
             if not columns[0].size:
                 columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 2))
@@ -77,7 +76,6 @@ class PlotPanel:
                 self._marks[k] = marks
             if columns[0].size:
                 handle.data = columns
-        self.updates += 1
 
     def remove(self) -> None:
         """Remove every chart."""

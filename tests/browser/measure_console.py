@@ -49,16 +49,17 @@ def cpu_seconds() -> float:
 
 def sample(app: ConsoleApp, seconds: float) -> dict[str, float]:
     """Rates and CPU over `seconds` of a running console."""
-    scene0, plot0 = app.scene.frames_drawn if app.scene else 0, app.charts.plots.updates if app.charts.plots else 0
-    cpu0, wall0, t0 = cpu_seconds(), time.perf_counter(), app.runtime.status().t
+    scene0, plot0 = app.scene.frames_drawn if app.scene else 0, app.charts.updates
+    cpu0, wall0, ticks0 = cpu_seconds(), time.perf_counter(), app.runtime.status().ticks
     time.sleep(seconds)
     wall = time.perf_counter() - wall0
     status = app.runtime.status()
+    assert app.runtime.sim is not None
     return {
         "scene_hz": ((app.scene.frames_drawn if app.scene else 0) - scene0) / wall,
-        "plot_hz": ((app.charts.plots.updates if app.charts.plots else 0) - plot0) / wall,
+        "plot_hz": (app.charts.updates - plot0) / wall,
         "server_cpu_pct": 100.0 * (cpu_seconds() - cpu0) / wall,
-        "achieved_speed": (status.t - t0) / wall,
+        "achieved_speed": (status.ticks - ticks0) * app.runtime.sim.control_dt / wall,  # loops included
         "tick_us": status.tick_cost_us,
     }
 
@@ -108,19 +109,31 @@ def main() -> None:
             received: list[float] = []
             original = widgets._received
 
-            def stamp(name, value, client, debounced):
+            def stamp(name, value, client, throttled):
                 received.append(time.perf_counter())
-                original(name, value, client, debounced)
+                original(name, value, client, throttled)
 
             widgets._received = stamp
-            key_latency = []
-            for _ in range(8):
+            queued: list[float] = []
+            set_param = app.runtime.set_param
+
+            def queue_stamp(*args, **kwargs):
+                queued.append(time.perf_counter())
+                return set_param(*args, **kwargs)
+
+            app.runtime.set_param = queue_stamp
+            # Message → first tick = (message → queued in the runtime) + (queued → the tick that applied it,
+            # timed by the sim thread itself): this thread's own polling, starved on a loaded machine, adds nothing.
+            key_latency, queued_latency = [], []
+            for _ in range(16):
                 before = len(app.runtime.sim.param_changes())
                 received.clear()
+                queued.clear()
                 thumb.press("ArrowRight")
                 while len(app.runtime.sim.param_changes()) == before:
                     time.sleep(0.0005)
-                key_latency.append(time.perf_counter() - received[0])
+                queued_latency.append(app.runtime.status().last_latency_s or 0.0)
+                key_latency.append(queued[0] - received[0] + queued_latency[-1])
                 time.sleep(0.3)
             browser.close()
     finally:
@@ -132,9 +145,10 @@ def main() -> None:
     print(f"in Chromium (SwiftShader): {browser_rates[0]:.1f} animation frames/s, gauge number changed "
           f"{browser_rates[1]:.1f}/s, θ chart pixels changed {browser_rates[2]:.1f}/s")
     print(f"tau_m value arrives → first tick using it: median {1e3 * statistics.median(python_latency):.0f} ms, "
-          f"max {1e3 * max(python_latency):.0f} ms (of which the slider's 200 ms rest period)")
+          f"max {1e3 * max(python_latency):.0f} ms")
     print(f"slider key press in Chromium, value received → first tick: median "
-          f"{1e3 * statistics.median(key_latency):.0f} ms, max {1e3 * max(key_latency):.0f} ms")
+          f"{1e3 * statistics.median(key_latency):.0f} ms, max {1e3 * max(key_latency):.0f} ms "
+          f"(of which queued in the runtime → first tick: median {1e3 * statistics.median(queued_latency):.0f} ms)")
     print(f"runtime's own set_param → first tick: {1e3 * (app.runtime.status().last_latency_s or 0):.1f} ms")
 
 

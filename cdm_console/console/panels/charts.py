@@ -28,6 +28,8 @@ class ChartsPanel:
                                          lambda name, value, _client: settings.set(name, value), on_refused,
                                          apply_interval_s=apply_interval_s, group_folders=False)
         self.plots: PlotPanel | None = None
+        self.updates = 0
+        """Frames of chart data sent, over every chart this panel has shown."""
 
     def rebuild(self, specs: tuple[PlotSpec, ...], history: SignalHistory, changes: Sequence[Change] = ()) -> None:
         """Replace the charts with new ones for the run now loaded, starting from `history`.
@@ -52,3 +54,4 @@ class ChartsPanel:
         """Push collected data to the browsers (no lock needed)."""
         assert self.plots is not None
         self.plots.send(data)
+        self.updates += 1
