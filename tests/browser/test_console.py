@@ -171,10 +171,13 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     open_tab(page, "Status")
     sees(page, "Stopped")
     sees(page, "diverged")
+    sees(page, "It followed K₂ — cable-loop velocity gain = 0.0")  # the notice names the change before it
+    # Restore K₂ (Reset alone would keep the bad gain), then start again.
     open_tab(page, "Tune")
-    k2.fill("1.06")
-    k2.press("Enter")
+    choose(page, "Restore", "K₂ — cable-loop velocity gain [N·m·s/rad]")
+    page.get_by_role("button", name="Restore defaults").click()
     wait_for(lambda: console.tune.widgets is not None and console.tune.widgets.values["K2"] == 1.06)
+    wait_for(lambda: k2.input_value() == "1.06")
     open_tab(page, "Run")
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: not runtime.status().fault)
