@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 from typing import Any
 
+from cdm_console.claims import readme
 from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
 from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
-from cdm_console.registry import ROBOTS_DIR, get_kit, robot_names
+from cdm_console.registry import get_kit, robot_names
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -21,13 +23,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) (default: all)")
     parser.add_argument("--json", action="store_true", help="print one JSON list of results")
     parser.add_argument("--workers", type=int, default=2, help="parallel processes (default 2)")
+    parser.add_argument("--write-readme", type=Path, metavar="README",
+                        help="also rewrite the claims section of this README (all robots)")
     parser.set_defaults(func=cmd_claims)
 
 
 def robot_claims(robot: str) -> tuple[Claim, ...]:
     """The shipped robot file's claims, checked against the robot's experiments and controllers."""
-    kit = get_kit(robot)
-    path = getattr(kit, "robot_file", ROBOTS_DIR / robot / "robot.yaml")
+    return kit_claims(get_kit(robot))
+
+
+def kit_claims(kit: Any) -> tuple[Claim, ...]:
+    """The claims of the robot file a kit reads (none for a kit without a robot file)."""
+    path = getattr(kit, "robot_file", None)
+    if path is None:
+        return ()
     claims = load_claims(path)
     check_against(claims, kit, str(path))
     return claims
@@ -45,8 +55,12 @@ def cmd_claims(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise ClaimsError(f"--workers: expected at least 1, got {args.workers}")
     output = []
-    for robot in args.robot or robot_names():
-        results = check_robot(robot, workers=args.workers)
+    robots = args.robot or robot_names()
+    if args.write_readme and args.robot:
+        raise ClaimsError("--write-readme: the README lists every robot's claims; leave out --robot")
+    everything = {}
+    for robot in robots:
+        results = everything[robot] = check_robot(robot, workers=args.workers)
         if args.json:
             output.extend({"robot": robot, **r.as_dict()} for r in results)
             continue
@@ -56,6 +70,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
             print(format_result(result))
     if args.json:
         print(json.dumps(output))
+    if args.write_readme:
+        readme.write(args.write_readme, everything, {robot: get_kit(robot).title for robot in robots})
     return 0
 
 

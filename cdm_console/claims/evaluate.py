@@ -101,3 +101,14 @@ def print_progress(done: int, total: int) -> None:
     """A one-line progress bar on stderr."""
     bar = "#" * (30 * done // total)
     print(f"\r[{bar:30s}] {done}/{total} runs", end="\n" if done == total else "", file=sys.stderr, flush=True)
+
+
+def run_of(experiment: str, controller: str, variant: Mapping[str, Any]) -> RunRef:
+    """The `RunRef` of a run the console (or anyone) ran with these values."""
+    return RunRef(experiment, controller, tuple(sorted(variant.items())))
+
+
+def judge_known(claim: Claim, known: Mapping[RunRef, Mapping[str, Any]]) -> ClaimResult | list[RunRef]:
+    """The claim judged on the runs known so far, or the runs it still needs."""
+    missing = [run for run in claim.runs if run not in known]
+    return missing if missing else judge(claim, known)

@@ -51,7 +51,10 @@ class ZylonKit:
     def experiment(self, name: str) -> dict[str, Any]:
         """The experiment's entry, in the shape the tables expect (title and controllers)."""
         self._check(name, self.default_controller)
-        return {"title": "Section 2.6.2: random steps, 450 s, K_p3 = K_p4 = I", "controllers": list(CONTROLLERS)}
+        return {"title": "Section 2.6.2: random steps, 450 s, K_p3 = K_p4 = I. Assumed as in the paper's simulation: "
+                         "plant = controller's model (Table 1's mean cables) and the exact full state read in "
+                         "continuous time; the variants draw the cables within Table 1 or sample the sensors",
+                "controllers": list(CONTROLLERS)}
 
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Gains, experiment, plant-truth and integration parameters, defaults from robot.yaml."""
@@ -73,9 +76,9 @@ class ZylonKit:
         return ZylonSimulation(self.description, params, calibration)
 
     def variants(self, experiment: str) -> list[dict[str, Any]]:
-        """The paper runs one case: K_p3 = K_p4 = I (the defaults)."""
+        """The paper's case (plant = model, exact continuous sensing), then the two documented departures."""
         self._check(experiment, self.default_controller)
-        return [{}]
+        return [{}, {"cable_draw": True}, {"sensing": "sampled"}]
 
     def paper_values(self, experiment: str, controller: str, variant: dict[str, Any]) -> dict[str, Any]:
         """The paper reports no numbers for this run (only Figs. 5-8), so there is nothing to compare."""

@@ -25,6 +25,14 @@ cable:
   c3: {value: 9.08e+7, uncertainty: 2.23e+7, unit: N·s, source: "Table 1, c_3"}
   pretension: {value: 1500, unit: N, source: "assumption: not given in the paper; used only to draw each cable half's tension (F_pre +/- k1*sigma1/2) and flag a half that would go slack; the paper's model is linear in the net force and has no slack"}
 
+# The paper's controller reads the full state x = (sigma1, sigma2, q, q_dot) exactly and acts in
+# continuous time (its Simulink model; Section 4). The console's default sensing is that
+# (`sensing: continuous`); `sensing: sampled` reads a measurement once per plant step with these
+# resolutions and holds the command over the step (zero-order hold).
+sensors:
+  joint_encoder_bits: {value: 20, unit: bit, source: "assumption: the paper gives no sensors; a 20-bit absolute joint encoder"}
+  tension_resolution: {value: 0.1, unit: N, source: "assumption: a load cell per cable, 0.1 N; the strains are read as tension / K_1 (Table 1), sigma2 as well (the paper's full-state assumption)"}
+
 controller:
   kp3: {value: [1, 1, 1, 1, 1, 1], unit: m/(s·rad), source: "Section 4.2, K_p3 = I"}
   kp4: {value: [1, 1, 1, 1, 1, 1], unit: m/rad, source: "Section 4.2, K_p4 = I"}
@@ -56,13 +64,22 @@ claims:
     where: "Section 4.2, eq. (46)"
     check: "random_steps.full_state.gains_satisfy_46"
   - id: random_steps.drawn_cables.error_below_1e-3
+    why: "With true cables drawn within Table 1's uncertainty the controller's N_x(q*) of (15) uses the mean K_1, K_3, c_2, c_3: the equilibrium strains it commands differ from the ones that hold g(q*) on the drawn cables, and u* of (14) is the mean creep rate of c_2, so the anchors creep at a slightly wrong rate; the arm settles at a steady offset (measured with cable_seed 1: 0.993e-3 rad, constant from 15 s to 30 s after a step; 1.28e-3 rad at the worst equilibrium), at or above the 1e-3 criterion; the law has no integral action to remove it, so the 2 % settling band is never reached."
     claim: "with the plant's cables drawn within Table 1's uncertainty the error still falls below 1e-3 rad"
     where: "Section 2.6.2 (the paper simulates plant = model only; this variant tests the robustness it implies)"
     value: "random_steps[cable_draw=true].full_state.final_err_max_rad"
     paper: 0.001
     check: "value < paper"
   - id: random_steps.drawn_cables.v_non_increasing
+    why: "V of (20)-(25) is built on the model's cable parameters and target x*; with drawn cables the plant's equilibrium is not x*, so V tends to a positive value and rises toward it (by 0.08 of V at the step) after its initial fall; the proof's V-dot <= 0 assumes plant = model."
     claim: "with drawn cables V still never increases along a step"
     where: "Section 3 (the paper's proof assumes the model's cable parameters)"
     value: "random_steps[cable_draw=true].full_state.v_increase_max"
     check: "value <= 1e-9"
+  - id: random_steps.sampled.error_below_1e-3
+    claim: "with the full state sampled at the plant step (1 kHz, 20-bit encoders, 0.1 N tension readings, command held) the error still falls below 1e-3 rad"
+    where: "Section 4 (the paper's law is continuous-time full-state feedback; this variant tests what sampling does)"
+    value: "random_steps[sensing=sampled].full_state.final_err_max_rad"
+    paper: 0.001
+    check: "value < paper"
+    why: "The closed loop with the (46) gains has lightly damped cable modes up to about 1000 rad/s (real part about -8.6/s). A sample-and-hold plus the differenced joint rate add a lag of about one sample h, i.e. a phase of about omega h at omega = 1000 rad/s, which cancels that damping once omega^2 h > 2 x 8.6/s, h > ~17 us. Measured: 1 kHz (plant_substeps 10) diverges at 0.1 s; 20 kHz diverges at 2.3 s; 50 kHz (20 us) and 100 kHz stay stable (ideal resolution, short schedule). The paper simulates continuous-time feedback only; the law needs a delay-free state."

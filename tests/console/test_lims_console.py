@@ -93,3 +93,16 @@ def test_a_diverging_run_is_paused_with_the_reason_and_the_server_lives(lims: Co
     wait_until(lambda: "Stopped" in lims.status.text.content)
     with urllib.request.urlopen(lims.url, timeout=5) as response:
         assert response.status == 200
+
+
+def test_a_finished_preset_shows_its_claims_with_holds_or_fails(lims: ConsoleApp) -> None:
+    """Exp 5 with PID: the claims about it are shown, judged where every run they compare has ended."""
+    lims.runtime.set_speed(None)
+    labels = [b.label for b in lims.presets._buttons]
+    lims.run_panel.controller.value = "pid"
+    wait_until(lambda: lims.runtime.spec is not None and lims.runtime.spec.controller == "pid")
+    lims.presets._buttons[labels.index("exp5 · paper setting")].value = True
+    wait_until(lambda: "Claims about this run" in lims.presets.claims.content)
+    text = lims.presets.claims.content
+    assert "✅ holds — with PID the joint keeps moving and the stick breaks" in text
+    assert "needs exp5.proposed" in text  # compares with a run that has not ended yet

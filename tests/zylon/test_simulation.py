@@ -23,7 +23,8 @@ def test_kit_is_registered_and_declares_unique_parameters() -> None:
     assert {f"kp3_{j}" for j in range(1, 7)} | {f"kp4_{j}" for j in range(1, 7)} | {"seed", "expert_gains"} <= set(
         names
     )
-    assert kit.variants("random_steps") == [{}] and kit.paper_values("random_steps", "full_state", {}) == {}
+    assert kit.variants("random_steps") == [{}, {"cable_draw": True}, {"sensing": "sampled"}]
+    assert kit.paper_values("random_steps", "full_state", {}) == {}
     assert kit.experiment("random_steps")["controllers"] == ["full_state"]
     with pytest.raises(ValueError, match="unknown experiment"):
         kit.build("exp1", "full_state")

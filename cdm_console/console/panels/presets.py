@@ -7,6 +7,10 @@ from typing import Any
 
 import viser
 
+from cdm_console.claims.cli import kit_claims
+from cdm_console.claims.evaluate import ClaimResult, judge_known, run_of
+from cdm_console.claims.expression import RunRef
+from cdm_console.claims.ledger import Claim
 from cdm_console.console.results import RunResult
 from cdm_console.console.runtime import Runtime
 from cdm_console.registry import RobotKit
@@ -56,6 +60,27 @@ def result_markdown(result: RunResult | None) -> str:
     return "\n".join(lines)
 
 
+def claims_markdown(claims: tuple[Claim, ...], known: dict[RunRef, dict[str, Any]], ran: RunRef) -> str:
+    """The paper's claims on the run that just ended: holds / fails where every run they need has ended."""
+    mine = [c for c in claims if ran in c.runs]
+    if not mine:
+        return "_No claim of the paper is about this run._"
+    lines = ["**Claims about this run**", ""]
+    for claim in mine:
+        verdict = judge_known(claim, known)
+        if isinstance(verdict, ClaimResult):
+            mark = "✅ holds" if verdict.holds else "❌ fails"
+            numbers = ", ".join(f"{label} = {_number(v)}" for label, v in verdict.numbers.items())
+            paper = "" if claim.paper is None else f"; paper {_number(claim.paper)}"
+            lines.append(f"- {mark} — {claim.claim} ({claim.where}): {numbers}{paper}")
+            if not verdict.holds and claim.why:
+                lines.append(f"  - why: {claim.why}")
+        else:
+            need = ", ".join(run.label() for run in verdict)
+            lines.append(f"- … {claim.claim} ({claim.where}): needs {need}")
+    return "\n".join(lines)
+
+
 class PresetsPanel:
     """Buttons that load and start one of the paper's runs; the result table below them."""
 
@@ -67,11 +92,15 @@ class PresetsPanel:
         self._buttons: list[viser.GuiButtonHandle] = []
         self._handles: list[viser.GuiMarkdownHandle | viser.GuiButtonHandle] = []
         self._shown: RunResult | None = None
+        self._claims: tuple[Claim, ...] = ()
+        self._known: dict[RunRef, dict[str, Any]] = {}
+        """Metrics of the paper's runs that ended in this console, for the claims that compare runs."""
         with container:
             gui.add_markdown("One click runs the paper's experiment live with the chosen controller; "
                              "its metrics appear below when it ends.")
             self._folder = gui.add_folder("Experiments")
             self.results = gui.add_markdown(result_markdown(None))
+            self.claims = gui.add_markdown("")
 
     def rebuild(self) -> None:
         """A heading per experiment (its title where the kit gives one), a button per paper variant."""
@@ -81,6 +110,8 @@ class PresetsPanel:
         self._buttons.clear()
         kit = self._runtime.kit
         assert kit is not None
+        self._claims = kit_claims(kit)
+        self._known.clear()
         with self._folder:
             for experiment in kit.experiments:
                 self._handles.append(self._gui.add_markdown(f"**{experiment_title(kit, experiment)}**"))
@@ -109,3 +140,12 @@ class PresetsPanel:
         if result is not self._shown:
             self.results.content = result_markdown(result)
             self._shown = result
+            self.claims.content = self._claims_text(result)
+
+    def _claims_text(self, result: RunResult | None) -> str:
+        """Record a paper run that ended under the paper's condition, and show its claims."""
+        if result is None or result.changed or "error" in result.metrics:
+            return "" if result is None else "_Claims are checked on the paper's conditions only._"
+        ran = run_of(result.experiment, result.controller, result.variant)
+        self._known[ran] = {**result.metrics, "health": "ok"}
+        return claims_markdown(self._claims, self._known, ran)

@@ -29,6 +29,7 @@ _UNITS: dict[str, float] = {
     "m/(s·rad)": 1.0,
     "m/rad": 1.0,
     "-": 1.0,
+    "bit": 1.0,
 }
 
 
@@ -94,6 +95,10 @@ class ZylonDescription:
     cable_uncertainty: CableParams
     """Half-widths of Table 1's uncertainty on each cable parameter."""
     pretension_n: float
+    joint_encoder_bits: int
+    """Resolution of the joint encoders of the sampled sensor model (assumption, see robot.yaml)."""
+    tension_resolution_n: float
+    """Resolution of the cable-tension reading the strains are measured from (assumption)."""
     kp3_default: np.ndarray
     kp4_default: np.ndarray
     hold_s: float
@@ -146,7 +151,8 @@ def load_description(path: Path | None = None) -> ZylonDescription:
     """Parse and validate robot.yaml (default: the shipped one)."""
     path = path or ROBOT_DIR / "robot.yaml"
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    arm, cable, ctrl, exp = (data.get(k) or {} for k in ("arm", "cable", "controller", "experiment"))
+    arm, cable, ctrl, exp, sensors = (data.get(k) or {} for k in ("arm", "cable", "controller", "experiment",
+                                                                   "sensors"))
     n = len((arm.get("module_mass") or {}).get("value") or [])
     if n < 1:
         raise DescriptionError("arm.module_mass.value: expected one mass per module")
@@ -173,6 +179,10 @@ def load_description(path: Path | None = None) -> ZylonDescription:
         cable=_cable(cable, uncertainty=False),
         cable_uncertainty=_cable(cable, uncertainty=True),
         pretension_n=_positive(_quantity(cable, "pretension", "cable"), "cable.pretension"),
+        joint_encoder_bits=int(_positive(_quantity(sensors, "joint_encoder_bits", "sensors"),
+                                         "sensors.joint_encoder_bits")),
+        tension_resolution_n=_positive(_quantity(sensors, "tension_resolution", "sensors"),
+                                       "sensors.tension_resolution"),
         kp3_default=_positive(_quantity(ctrl, "kp3", "controller", size=n), "controller.kp3"),
         kp4_default=_positive(_quantity(ctrl, "kp4", "controller", size=n), "controller.kp4"),
         hold_s=_positive(_quantity(exp, "hold", "experiment"), "experiment.hold"),

@@ -7,6 +7,12 @@ the step's midpoint, so the scheme is A-stable and, for the linear part, maps a 
 quadratic Lyapunov function to a decreasing one; M(q) and C(q,q̇)q̇ + g(q) are evaluated at an
 explicitly predicted midpoint (second order). The per-joint cable and law equations are
 eliminated in closed form, leaving one 6×6 solve.
+
+Two ways for the law to see the plant (the run's `sensing`): `continuous`, the paper's assumption
+of an exact full-state measurement acting in continuous time, where the law is part of the
+implicit linear terms; or `sampled`, where a `FullStateSensors` reading is taken at the start of
+every step and the command u it gives is held over the step (zero-order hold), so the law acts on
+a measurement only. In both cases the plant's cables and arm are integrated the same way.
 """
 
 from __future__ import annotations
@@ -17,8 +23,10 @@ import numpy as np
 from scipy.linalg.lapack import dposv
 
 from cdm_console.control.zylon.full_state import AffineLaw
+from cdm_console.control.zylon.gains import FullStateGains
 from cdm_console.model.zylon.arm import RigidArm
 from cdm_console.model.zylon.cable import CablePairs
+from cdm_console.model.zylon.sensors import FullStateSensors
 
 
 @dataclass
@@ -48,9 +56,28 @@ class ClosedLoopIntegrator:
         """q̈ of the last step, to predict the midpoint velocity."""
         self.external_torque_nm = np.zeros(arm.n)
         """Generalised force of external loads (the drag spring), held over the step."""
+        self.sensors: FullStateSensors | None = None
+        """Sampled sensing: the law reads these at every step and its command is held (None: continuous)."""
+        self.last_measurement: np.ndarray | None = None
+        """The latest sampled reading (sigma1, sigma2, q, q_dot), in sampled sensing."""
+        self.last_command = np.zeros(arm.n)
+        """The command u of the latest step, in sampled sensing."""
 
     def set_law(self, law: AffineLaw) -> None:
-        """Use `law` from the next step on; precompute the matrices that depend only on gains."""
+        """Use `law` from the next step on; precompute the matrices that depend only on gains.
+
+        In sampled sensing the implicit part carries no law (zero gains) and the held command
+        enters as the offset, linearly: b = b_per_u * u.
+        """
+        self._law = law
+        if self.sensors is not None:
+            zero = np.zeros(self.arm.n)
+            self._matrices(AffineLaw(offset=np.ones(self.arm.n), gains=FullStateGains(zero, zero, zero, zero)))
+            self._b_per_u = self._b.copy()
+            return
+        self._matrices(law)
+
+    def _matrices(self, law: AffineLaw) -> None:
         p, g, h, n = self.pairs, law.gains, self.dt_s, self.arm.n
         # Closed-loop σ̇1 = a11 σ1 + a12 σ2 + a1v q̇ + a1q q + c1 (u substituted into (2)).
         a11 = -p.a1_per_s + p.stretch_per_m * g.kp1
@@ -93,8 +120,12 @@ class ClosedLoopIntegrator:
         n, h, arm = self.arm.n, self.dt_s, self.arm
         state = np.concatenate((x.sigma1, x.sigma2, x.q, x.v))
         a, b, update, shift, external = self._a, self._b, self._update, self._m_shift, self.external_torque_nm
-        accel = self._accel
+        accel, sensors = self._accel, self.sensors
         for _ in range(steps):
+            if sensors is not None:
+                y = self.last_measurement = sensors.read(state)
+                self.last_command = u = self._law.command(y[:n], y[n : 2 * n], y[2 * n : 3 * n], y[3 * n :])
+                b = self._b_per_u * np.tile(u, 4)
             out = a @ state + b
             q_mid, v = out[3 * n :], state[3 * n :]
             mass = arm.mass_matrix(q_mid) + shift

@@ -73,6 +73,19 @@ def plant_params() -> list[Param]:
     ]
 
 
+def sensor_params(desc: ZylonDescription) -> list[Param]:
+    """How the law reads the plant: the paper's exact continuous full state, or sampled readings."""
+    return [
+        Param("sensing", "continuous", choices=("continuous", "sampled"), group="sensors", live=False,
+              description="continuous: the law reads the exact state in continuous time (the paper's assumption); "
+                          "sampled: quantised readings every plant step, command held over the step"),
+        Param("joint_encoder_bits", desc.joint_encoder_bits, "bit", 8, 32, 1,
+              "Joint encoder resolution (sampled sensing)", group="sensors", integer=True, live=False),
+        Param("tension_resolution_n", desc.tension_resolution_n, "N", 1e-4, 10.0, 0.01,
+              "Tension reading resolution; strains = tension / K_1 (sampled sensing)", group="sensors", live=False),
+    ]
+
+
 def declared_params(desc: ZylonDescription) -> list[Param]:
     """Every parameter of a random-steps run with the full-state controller."""
-    return [*gain_params(desc), *experiment_params(desc), *plant_params()]
+    return [*gain_params(desc), *experiment_params(desc), *plant_params(), *sensor_params(desc)]

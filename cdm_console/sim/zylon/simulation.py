@@ -20,6 +20,7 @@ from cdm_console.control.zylon.random_steps import StepSchedule, interval_length
 from cdm_console.model.zylon.arm import RigidArm, gravity_lipschitz_bound
 from cdm_console.model.zylon.cable import CablePairs, draw_cables
 from cdm_console.model.zylon.description import CableParams, ZylonDescription
+from cdm_console.model.zylon.sensors import FullStateSensors
 from cdm_console.model.zylon.urdf import joint_names
 from cdm_console.params import ParamSet
 from cdm_console.sim.param_changes import ParamChanges
@@ -101,7 +102,11 @@ class ZylonSimulation:
         self.check: GainCheck = check_gains(self.nominal, self.gains, self.alpha)
         self._all_satisfy_46 = self._all_satisfy_46 and self.check.satisfies_46
         self.controller = FullStateController(self.arm, self.nominal, self.gains)
-        self.integrator = ClosedLoopIntegrator(self.arm, self.plant, TICK_S / self.params["plant_substeps"])
+        p = self.params
+        self.integrator = ClosedLoopIntegrator(self.arm, self.plant, TICK_S / p["plant_substeps"])
+        if p["sensing"] == "sampled":
+            self.integrator.sensors = FullStateSensors(self.n, p["joint_encoder_bits"], p["tension_resolution_n"],
+                                                       self.nominal.k1_n, self.integrator.dt_s)
         self._interval = -1
 
     # --- Simulation protocol -------------------------------------------------------------------
@@ -188,10 +193,17 @@ class ZylonSimulation:
         self.health.events.append(self.health.reason)
 
     def _record(self) -> None:
-        x, lyap = self.x, self.lyapunov
-        u = self.law.command(x.sigma1, x.sigma2, x.q, x.v)
+        """One row: the measurement the law acted on last (continuous sensing: the exact state) and its u."""
+        x, lyap, n = self.x, self.lyapunov, self.n
+        y = self.integrator.last_measurement
+        if y is None:
+            y = np.concatenate((x.sigma1, x.sigma2, x.q, x.v))
+            u = self.law.command(x.sigma1, x.sigma2, x.q, x.v)
+        else:
+            u = self.integrator.last_command
         head = [self.t, self._interval, len(self.v_start) - 1, lyap.total, lyap.v1, lyap.v2, lyap.v3, lyap.v4]
-        row = np.concatenate((head, self.target.q, x.q, x.v, x.sigma1, x.sigma2, u, self.plant.net_force_n(x.sigma1)))
+        row = np.concatenate((head, self.target.q, y[2 * n: 3 * n], y[3 * n:], y[:n], y[n: 2 * n], u,
+                              self.plant.net_force_n(x.sigma1)))
         self.recording.append(row)
 
     def set_param(self, name: str, value: Any) -> Any:
