@@ -37,8 +37,7 @@ def render(results: dict[str, list[ClaimResult]], titles: dict[str, str]) -> str
                   "| id | claim | where | sim | paper | verdict |", "| --- | --- | --- | --- | --- | --- |"]
         for r in rows:
             c = r.claim
-            sim = r.value if c.value is not None else ("not evaluated" if r.problem else None)
-            lines.append(f"| `{c.id}` | {cell(c.claim)} | {cell(c.where)} | {cell(sim)} | {cell(c.paper)} | "
+            lines.append(f"| `{c.id}` | {cell(c.claim)} | {cell(c.where)} | {cell(_shown(r))} | {cell(c.paper)} | "
                          f"{'holds' if r.holds else '**fails**'} |")
         failing = [r for r in rows if not r.holds]
         if failing:
@@ -71,3 +70,24 @@ def write(path: Path, results: dict[str, list[ClaimResult]], titles: dict[str, s
     if not old:
         raise ValueError(f"{path}: no claims section; expected the lines {BEGIN!r} and {END!r}")
     path.write_text(text.replace(old, render(results, titles)), encoding="utf-8")
+
+
+def stale(readme: str, results: list[ClaimResult]) -> list[str]:
+    """Claims whose README row disagrees with a run of the ledger (verdict or sim number), one line each."""
+    found = rows(readme)
+    lines = []
+    for result in results:
+        row = found.get(result.claim.id)
+        sim = cell(_shown(result))
+        verdict = "holds" if result.holds else "fails"
+        if row is None or (row["verdict"], row["sim"]) != (verdict, sim):
+            was = "missing" if row is None else f"{row['verdict']} {row['sim']}"
+            lines.append(f"{result.claim.id}: README {was}, run {verdict} {sim}")
+    return lines
+
+
+def _shown(result: ClaimResult) -> Any:
+    """The sim number a row shows: the claim's value, or 'not evaluated' for a claim without one that stopped."""
+    if result.claim.value is not None:
+        return result.value
+    return "not evaluated" if result.problem else None

@@ -155,11 +155,13 @@ claims:
     value: "charging.theorem2.min_tension_n"
     check: "value > 0"
   - id: theorem1.tensions_tracked
+    why: "The desired tensions chatter: the robust term of (18)-(19) switches at the 4 ms tick even with eps1 widened to 0.8 (see the preset's note), so the distribution's output changes by 87 N rms from one tick to the next (PID: 3.4 N). The ball-screw loop of Theorem 3 on 100 N/mm with the 41 kg reflected slider mass cannot follow a 125 Hz switching demand, so the rms error (76 N) is essentially that chatter; PID's demand is smooth and its error is 10.9 N. Table 3's eps1 = 0.04 chatters more (preset note)."
     claim: "the tensions are well tracked (Theorem 3): rms tracking error below 10 % of the mean tension"
     where: "Sec. 6.2.2, Fig. 11"
     value: "charging.theorem1.tension_track_err_rms_n"
     check: "value < 0.1 * charging.theorem1.mean_tension_n"
   - id: theorem2.tensions_tracked
+    why: "As for Theorem 1, but with Table 4's eps2 = 0.04 kept exactly: the desired tensions change by 129 N rms per 4 ms tick (PID: 3.4 N), which the tension loop cannot follow; the 101 N rms error is that chatter."
     claim: "the tensions are well tracked (Theorem 3): rms tracking error below 10 % of the mean tension"
     where: "Sec. 6.2.3, Fig. 16"
     value: "charging.theorem2.tension_track_err_rms_n"
@@ -190,15 +192,19 @@ claims:
     value: "charging.theorem2.varsigma_hat_final"
     check: "value > 0 and charging.theorem2.varsigma_hat_drift_last_s < 0.05"
   - id: theorem2.smoother_start
-    claim: "the tracking in 0-1 s is more stable with Theorem 2 than with Theorem 1 (smaller largest error)"
+    why: "Table 4's Lambda = 0.8 (Theorem 2) against Table 3's Lambda = 5 (Theorem 1): the sliding variable weights the position error by Lambda, so Theorem 2 removes the 0.26 rad start error (0.15 rad per joint, Sec. 6.2.2) more slowly: mean error norm in 0-1 s 0.184 rad against 0.074 rad for Theorem 1. Neither start oscillates in the sim; the paper's 'more stable' may describe oscillation on the rig (Figures 8 and 13 are missing from the text), which the sim does not show."
+    claim: "the tracking in 0-1 s is more stable with Theorem 2 than with Theorem 1 (smaller mean error)"
     where: "Sec. 6.2.3, Figs. 8, 13"
-    check: "charging.theorem2.joint_err_norm_max_s1 < charging.theorem1.joint_err_norm_max_s1"
+    value: "charging.theorem2.joint_err_norm_mean_s1"
+    check: "value < charging.theorem1.joint_err_norm_mean_s1"
   - id: theorem2.error_grows_at_line
+    why: "At 5 s the reference acceleration jumps from the arc's cubic to the line's trapezoid, but with the assumed line (100 mm in 3 s, one third accelerating, Figure 6 missing) the jump is only 0.05 m/s² at the plug, a joint-torque step of well under 1 N·m against robust terms of tens of N·m: the error rises by 0.14 mrad (Theorem 2) and 0.4 mrad (Theorem 1). The paper's line is not given; the claim cannot be tested without its length and timing."
     claim: "the joint error grows markedly at 5-6 s (start of the line) with Theorem 2, not with Theorem 1"
     where: "Sec. 6.2.3, Figs. 8, 13"
     value: "charging.theorem2.joint_err_rise_line_s1"
     check: "value > 2 * charging.theorem1.joint_err_rise_line_s1 and value > 0.1 * charging.theorem2.joint_err_norm_max_s1"
   - id: pid.larger_tensions
+    why: "The tensions are the distribution's (17) for the same T_min = 100 N and T_max for every controller: their level is set by the internal force that keeps all six cables above T_min, and the mean |mu| differs little (PID 16.7, Theorem 1 17.7, Theorem 2 18.5 N·m), so the mean tensions agree within 2 % (244.6 / 246.0 / 249.7 N). The paper's PID drove its own tension set-points; with one shared distribution no controller can use larger tensions on average."
     claim: "the PID's cable tensions are larger than both theorems' (more energy)"
     where: "Sec. 6.2.4, Figs. 11, 16, 18"
     value: "charging.pid.mean_tension_n"

@@ -157,6 +157,7 @@ claims:
     where: "Sec. IV Exp 2, Table II"
     check: "exp2[omega=9.42477796076938].proposed.mae_deg < min(exp2[omega=9.42477796076938].pid.mae_deg, exp2[omega=9.42477796076938].kinematics.mae_deg)"
   - id: exp2.4pi.pid_slightly_better
+    why: "The paper's trade-off needs sigma to stay saturated at -tau_m 'several times' in 0-1.8 s. In the sim tau_R exceeds 13.8 N·m once, for 19 ms (max |tau_R| 15.4 N·m, max |theta_tilde| 0.89 deg at the start from rest with theta_d'(0) = -1.1 rad/s), which costs little: proposed 0.058 deg against PID 0.164 deg over the run. The rig's larger errors (its MAE is 5 x the sim's) keep tau_R beyond 13.8 N·m for longer; the sim's ideal sensors and drive do not."
     claim: "at omega = 4 pi/s the proposed MAE is slightly higher than PID's (sigma saturates in 0-1.8 s)"
     where: "Sec. IV Exp 2, Table II, Figs. 5c, 6c"
     check: "exp2[omega=12.566370614359172].proposed.mae_deg > exp2[omega=12.566370614359172].pid.mae_deg"
@@ -172,17 +173,20 @@ claims:
   - {id: table2.pid.3pi, claim: "Table II: PID MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].pid.mae_deg", paper: 0.221, check: "value <= paper"}
   - {id: table2.pid.4pi, claim: "Table II: PID MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg", paper: 0.234, check: "value <= paper"}
   - {id: table2.pid.4pi.window, claim: "Table II: PID MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg_window", paper: 0.194, check: "value <= paper"}
-  - {id: table2.kinematics.2pi, claim: "Table II: kinematics MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].kinematics.mae_deg", paper: 0.168, check: "value <= paper"}
+  - {id: table2.kinematics.2pi, claim: "Table II: kinematics MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].kinematics.mae_deg", paper: 0.168, check: "value <= paper",
+     why: "The kinematics controller has no joint feedback: its error is the cable stretch under the load torque (about tau/(2 k (dl/dtheta)^2)) plus the f_kin error. With k = 30 N/mm exactly (the paper: 'around 30') the sim's error at 2 pi/s is 7 % above the rig's (0.180 against 0.168 deg) while it is below at 3 pi and 4 pi/s; a few per cent stiffer true cables would match, within the paper's 'around'. Not tuned."}
   - {id: table2.kinematics.3pi, claim: "Table II: kinematics MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].kinematics.mae_deg", paper: 0.230, check: "value <= paper"}
   - {id: table2.kinematics.4pi, claim: "Table II: kinematics MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg", paper: 0.300, check: "value <= paper"}
   - {id: table2.kinematics.4pi.window, claim: "Table II: kinematics MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg_window", paper: 0.273, check: "value <= paper"}
   - id: exp2.tau_floor.whole_run
+    why: "The whole run starts from rest while theta_d'(0) = -(pi/36) omega != 0, so every controller first accelerates the link hard: tau_hat reaches -5.5 / -6.5 / -6.9 N·m in the first 0.2 s. Table III's ranges match the steady motion the figures show; over the window 1.8-6 s see exp2.tau_floor.window."
     claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (whole run)"
     where: "Sec. IV Exp 2, Table III"
     value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm"
     paper: -3.57
     check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm, exp2[omega=12.566370614359172].proposed.tau_hat_min_nm) >= -3.57"
   - id: exp2.tau_floor.window
+    why: "Over the steady window 1.8-6 s the sim's ranges are [-3.41, -2.87] / [-3.75, -2.53] / [-4.23, -2.04] N·m (paper [-3.42, -2.47] / [-3.49, -2.08] / [-3.57, -0.18]); at 2 pi/s the minimum matches to 0.01 N·m. Tracking within 0.04 deg, any controller must supply tau = J theta_d'' + g(theta_d): the link plus 0.7 kg at 244 mm has J = 0.061 kg·m² and theta_d'' reaches (pi/36) omega^2 = 13.8 rad/s² at 4 pi/s, so tau swings 0.84 N·m around g = -2.9 to -3.1 N·m and must reach about -4.2 N·m; PID reaches the same (-4.26). tau_hat >= -3.57 N·m at 3 and 4 pi/s is not consistent with tracking theta_d on the Appendix's link and load; the paper's proposed controller tracked less well there (MAE 0.27 deg)."
     claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (1.8-6 s, the steady motion)"
     where: "Sec. IV Exp 2, Table III"
     value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window"
@@ -197,6 +201,7 @@ claims:
     where: "Sec. IV Exp 2, Table III"
     check: "max(exp2[omega=12.566370614359172].pid.tau_hat_min_nm_window, exp2[omega=12.566370614359172].kinematics.tau_hat_min_nm_window) < exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window"
   - id: exp2.min_tension.proposed
+    why: "The tensions follow from the torque the motion needs: F = F_p -+ tau/(2 dl/dtheta) with F_p = 24 N and dl/dtheta = n d = 0.124 m/rad, so tau = -4.23 N·m at 4 pi/s leaves 6.9 N (3 pi/s: 8.8 N, 2 pi/s: 10.2 N). 10.65 N at every speed needs |tau| <= 3.3 N·m, the same inconsistency as exp2.tau_floor.window."
     claim: "the proposed controller's minimum cable tension is 10.65 N (above F_0) in all three tests"
     where: "Sec. IV Exp 2"
     value: "exp2[omega=12.566370614359172].proposed.min_tension_n_window"
@@ -222,12 +227,14 @@ claims:
     where: "Sec. IV Exp 3, Fig. 7b"
     check: "exp3.proposed.tau_hat_span_nm < exp3.pid.tau_hat_span_nm"
   - id: exp3.min_tension.proposed
+    why: "Each 2-deg step saturates sigma (as the paper says: |theta_tilde| > 13.8/A = 1.03 deg), and with k/kbar = 30/46 the cable loop realises 9 N·m; the tensions then reach 24 -+ 9/0.248 N, so one cable slackens (0 N). Both the paper's 11.08 N and the saturation would need the realised torque to stay within about 3.2 N·m of the static 1.5 N·m, i.e. the drive passing at most a third of the 16 ms saturation pulses: the ideal drive's position loop (K1 = 213.3 N·m/rad on J_rho = 1.5e-4 kg·m², about 1200 rad/s) passes them whole. With the rig's non-idealities on (24-bit joint, 42000 counts, 0.01 N, Coulomb 0.1 / 0.05 N·m, 2 ms delay) the minimum is still 0 N. The drive's real bandwidth (the paper's Exp 4 remark) is not modelled."
     claim: "minimum cable tension 11.08 N with the proposed controller (above F_0)"
     where: "Sec. IV Exp 3"
     value: "exp3.proposed.min_tension_n"
     paper: 11.08
     check: "value >= 10"
   - id: exp3.min_tension.pid
+    why: "PID's 2-deg steps realise up to |tau_hat| = 11.4 N·m (its torque is not bounded), so a cable slackens (0 N) as for the proposed controller; the paper's 9.08 N again implies a drive that does not pass the step's torque pulse (see exp3.min_tension.proposed). With both at 0 N the sim cannot order them."
     claim: "minimum cable tension 9.08 N with PID (below F_0 = 10 N)"
     where: "Sec. IV Exp 3"
     value: "exp3.pid.min_tension_n"
@@ -248,17 +255,25 @@ claims:
     value: "exp4[tau_m=7].proposed.tau_exceed_max_nm"
     check: "exp4[tau_m=7].proposed.tau_exceed_s == 0"
   - id: exp4.slightly_out.3nm
+    why: "With the ideal rig the bound holds exactly: tau_hat stays in [-2.88, 2.10] N·m at tau_m = 3 (the realised torque is k/kbar sigma with kbar > k, eq. 19). With the rig's non-idealities on (exp4.slightly_out.3nm.rig) tau_hat goes out by 0.003 N·m for 12 ms, the paper's 'slightly'; the excursion comes from the 2 ms delay and the drum's Coulomb friction, not from a 1-deg q_tilde (see exp4.q_tilde.3nm)."
     claim: "at tau_m = 3 N·m tau_hat sometimes goes slightly out of bounds (by less than 10 % of tau_m)"
     where: "Sec. IV Exp 4, Fig. 9a"
     value: "exp4[tau_m=3].proposed.tau_exceed_max_nm"
     check: "0 < exp4[tau_m=3].proposed.tau_exceed_max_nm < 0.3"
+  - id: exp4.slightly_out.3nm.rig
+    claim: "with the rig's non-idealities on, tau_hat at tau_m = 3 N·m goes slightly out of bounds, and stays within at 5 N·m"
+    where: "Sec. IV Exp 4, Fig. 9a (non-idealities: Sec. IV's sensors, with assumed friction and a 2 ms delay)"
+    value: "exp4[tau_m=3, joint_encoder_bits=24, motor_encoder_counts=42000, tension_resolution_n=0.01, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_max_nm"
+    check: "0 < value < 0.3 and exp4[tau_m=5, joint_encoder_bits=24, motor_encoder_counts=42000, tension_resolution_n=0.01, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_s == 0"
   - id: exp4.q_tilde.3nm
+    why: "The drive's position loop (K1 = 213.3 N·m/rad, K2 = 1.06 on the drum's 1.5e-4 kg·m², about 1200 rad/s) follows the set-point within 0.26 deg (0.27 deg with the rig's non-idealities). The paper's 1 deg, 'explained by the limited motor position bandwidth', means the real drive's bandwidth is several times lower (current and voltage limits of the RE35 drive), which the sim does not model; 1.8 N·m by (14a) would then break the bound more clearly than the 0.003 N·m the sim gets."
     claim: "the motor position error |q_tilde| reaches about 1 degree at tau_m = 3 N·m"
     where: "Sec. IV Exp 4, Fig. 8b"
     value: "exp4[tau_m=3].proposed.q_tilde_max_deg"
     paper: 1.0
     check: "0.5 <= value <= 2"
   - id: exp5.stick_held
+    why: "With the paper's k = 30 N/mm, kbar = 46 and tau_m = 5.7 N·m the bound lets the proposed controller press with k/kbar tau_m = 3.72 N·m (measured with the true f_kin and an unbreakable stick; 4.54 N·m with the ideal f_kin, whose error adds 0.8 N·m): 2.43 N·m beyond gravity (g(14.74 deg) = -1.29 N·m), 9 N at the tip (0.27 m from the joint), far above the stick's 1.2-3 N. The stick breaks when tau_hat = -1.29 - 3.0 x 0.27 = -2.10 N·m: the paper's 'held at -2.1 N·m' is exactly the sim's breaking point of a 3 N stick at the tip, so the held state needs the strongest stick touching at the very tip and a realised torque 0.56 of the bound (k = 17 N/mm would give it; the paper says about 30). No contact point on the link and no strength in 1.2-3 N holds the stick under the controller's own bound."
     claim: "the proposed controller stops the link at the stick; the stick holds"
     where: "Sec. IV Exp 5, Figs. 10a, 11a"
     value: "exp5.proposed.stick_peak_force_n"
@@ -275,6 +290,7 @@ claims:
     paper: -2.1
     check: "abs(value - paper) <= 0.2"
   - id: exp5.tau_hat.pid
+    why: "In the sim PID breaks the stick at tau_hat = -2.10 N·m (3 N at 0.27 m beyond g = -1.29 N·m), after which the link moves on freely and tau_hat never reaches -2.5 N·m. The paper's -2.5 N·m before the break means its stick bore (2.5 - 1.29)/0.27 = 4.5 N at the tip, above the stated 1.2-3 N, or was touched nearer the joint."
     claim: "with PID tau_hat quickly goes to -2.5 N·m, beyond the proposed controller's"
     where: "Sec. IV Exp 5, Fig. 10b"
     value: "exp5.pid.tau_hat_min_nm"

@@ -129,3 +129,21 @@ def test_boundary_layers_at_the_4_ms_tick() -> None:
     assert demand_chatter(table4) > 50.0 > 5.0 > demand_chatter(smooth)
     assert table4.record()["status.feasible"].all()
     assert smooth.metrics()["ee_path_err_mean_mm"] > table4.metrics()["ee_path_err_mean_mm"]
+
+
+def test_the_readme_reports_the_charging_claims_as_they_run() -> None:
+    """The ledger's claims judged on the cached runs; the README must say the same."""
+    from pathlib import Path
+
+    from cdm_console.claims.cli import robot_claims
+    from cdm_console.claims.evaluate import judge, needed_runs
+    from cdm_console.claims.readme import stale
+
+    claims = robot_claims("cdsm_3dof")
+    metrics = {}
+    for run_ref in needed_runs(claims):
+        sim = finished_run(run_ref.controller, **run_ref.overrides)
+        metrics[run_ref] = {**sim.metrics(), "health": "ok"}
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    assert stale(readme, [judge(claim, metrics) for claim in claims]) == [], \
+        "README is stale: run cdm-console claims --write-readme README.md"

@@ -15,7 +15,8 @@ from cdm_console.registry import get_kit
 
 KIT = get_kit("cdsm_3dof")
 METRICS = {"joint_err_norm_mean", "joint_err_norm_final", "ee_path_err_mean_mm", "ee_path_err_max_mm",
-           "min_tension_n", "max_tension_n", "tension_track_err_rms_n", "param_err_norm_final", "joint_err_norm_max_s1",
+           "min_tension_n", "max_tension_n", "tension_track_err_rms_n", "param_err_norm_final",
+           "joint_err_norm_max_s1", "joint_err_norm_mean_s1",
            "joint_err_rise_line_s1", "mean_tension_n", "param_err_norm_initial", "param_err_norm_max",
            "varsigma_hat_final", "varsigma_hat_drift_last_s"}
 TABLE_3 = {"Lambda": 5, "KD_1": 5, "KD_2": 10, "KD_3": 5, "rho": 130, "Lambda1": 1, "K_s": 3, "K_r": 2,

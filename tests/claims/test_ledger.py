@@ -98,3 +98,18 @@ def test_a_ledger_file_that_is_not_yaml_is_one_line(tmp_path: Path) -> None:
     path.write_text("claims: [\n", encoding="utf-8")
     with pytest.raises(ClaimsError, match=r"robot\.yaml: cannot read"):
         load_claims(path)
+
+
+def test_the_table_and_the_claims_run_the_same_runs_the_same_way() -> None:
+    """`run --experiment all --table` and `claims` share run_metrics: the same run gives the same numbers,
+    and every run of the table that a LIMS claim names is the table's own variant."""
+    from cdm_console.claims.cli import robot_claims
+    from cdm_console.claims.runs import run_metrics
+    from cdm_console.kits.lims_elbow import KIT
+    from cdm_console.tables import run_job, table_jobs
+
+    table = {(e, c, tuple(sorted(v.items()))) for e, c, v in table_jobs(KIT)}
+    named = {(r.experiment, r.controller, r.variant) for r in needed_runs(robot_claims("lims_elbow"))}
+    assert table <= named  # every table cell is checked by at least one claim
+    cell = run_job("lims_elbow", "exp5", "pid", {}, "none")
+    assert {**cell["metrics"], "health": cell["health"]} == run_metrics("lims_elbow", "exp5", {}, "pid")

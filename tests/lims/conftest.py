@@ -10,6 +10,7 @@ from cdm_console.kits.lims_elbow import KIT
 from cdm_console.model.lims.description import LimsDescription, load_lims_description
 
 ROBOT_FILE = Path(__file__).resolve().parents[2] / "robots" / "lims_elbow" / "robot.yaml"
+README = Path(__file__).resolve().parents[2] / "README.md"
 
 
 @pytest.fixture(scope="session")

@@ -1,37 +1,47 @@
-"""Experiments 1-5 (paper 000, Sec. IV) in simulation: the orderings and bounds the paper reports."""
+"""Experiments 1-5 (paper 000, Sec. IV) in simulation, checked as the ledger's claims.
+
+Every claim of Sec. IV is in robots/lims_elbow/robot.yaml; here they are run once, the README is
+checked against the result, and the claims the experiments exist to show must hold.
+"""
 
 from __future__ import annotations
 
 import pytest
 
-from .conftest import run
+from cdm_console.claims.cli import check_robot
+from cdm_console.claims.evaluate import ClaimResult
+from cdm_console.claims.readme import stale
+
+from .conftest import README, run
+
+MUST_HOLD = (
+    "exp1.order.0kg", "exp1.order.0.7kg", "exp1.order.1.5kg", "exp1.no_saturation",
+    "exp2.order.2pi", "exp2.order.3pi", "exp2.4pi.window_order", "exp2.tau_others_lower.3pi",
+    "exp2.tau_others_lower.4pi", "exp3.sigma_saturated", "exp3.less_overshoot", "exp3.smaller_tau_range",
+    "exp4.moves_away", "exp4.within.5nm", "exp4.within.7nm", "exp4.slightly_out.3nm.rig",
+    "exp5.stick_broken_by_pid", "exp5.tau_hat.proposed",
+)
+"""What the experiments are for: the orderings, the bound at 5 and 7 N·m, saturation in Exp 3, the stick."""
 
 
-@pytest.mark.parametrize("load_kg", [0.0, 0.7, 1.5])
-def test_exp1_proposed_beats_pid_beats_kinematics(load_kg: float) -> None:
-    mae = {c: run("exp1", c, load_kg=load_kg)["mae_deg"] for c in ("proposed", "pid", "kinematics")}
-    assert mae["proposed"] < mae["pid"] < mae["kinematics"], mae
+@pytest.fixture(scope="module")
+def results() -> dict[str, ClaimResult]:
+    return {r.claim.id: r for r in check_robot("lims_elbow", workers=2, progress=None)}
 
 
-@pytest.mark.parametrize("omega", [6.283185307179586, 9.42477796076938])
-def test_exp2_proposed_beats_pid_at_2pi_and_3pi(omega: float) -> None:
-    proposed = run("exp2", "proposed", omega=omega)["mae_deg"]
-    pid = run("exp2", "pid", omega=omega)["mae_deg"]
-    assert proposed < pid
+def test_the_readme_reports_what_the_ledger_gives(results: dict[str, ClaimResult]) -> None:
+    assert stale(README.read_text(encoding="utf-8"), list(results.values())) == [], \
+        "README is stale: run cdm-console claims --write-readme README.md"
 
 
-@pytest.mark.parametrize("tau_m", [5.0, 7.0])
-def test_exp4_oracle_keeps_the_torque_bound(tau_m: float) -> None:
-    metrics = run("exp4", "proposed", calibration="oracle", tau_m=tau_m)
-    assert metrics["tau_exceed_s"] == 0.0
-    assert max(abs(metrics["tau_hat_min_nm"]), abs(metrics["tau_hat_max_nm"])) <= tau_m
-    assert metrics["theta_min_deg"] < -5 and metrics["theta_max_deg"] > 5  # dragged both ways
+@pytest.mark.parametrize("claim_id", MUST_HOLD)
+def test_the_claims_the_experiments_are_for_hold(results: dict[str, ClaimResult], claim_id: str) -> None:
+    result = results[claim_id]
+    assert result.holds, f"{claim_id}: {result.numbers} {result.problem or ''}"
 
 
-def test_exp5_reports_the_stick() -> None:
-    metrics = run("exp5", "proposed")
-    assert metrics["stick_peak_force_n"] > 0.0
-    assert isinstance(metrics["stick_broken"], bool)
+def test_every_failing_claim_says_why(results: dict[str, ClaimResult]) -> None:
+    assert [r.claim.id for r in results.values() if not r.holds and not r.claim.why] == []
 
 
 def test_exp5_torque_bound_protects_the_stick_only_with_accurate_kinematics() -> None:
@@ -44,6 +54,8 @@ def test_exp5_torque_bound_protects_the_stick_only_with_accurate_kinematics() ->
     assert ideal["stick_broken"]
 
 
-def test_exp3_steps_run_and_saturate() -> None:
-    metrics = run("exp3", "proposed")
-    assert metrics["max_abs_err_deg"] == pytest.approx(2.0, abs=0.05)  # each step is 2 deg
+@pytest.mark.parametrize("tau_m", [5.0, 7.0])
+def test_exp4_oracle_keeps_the_torque_bound(tau_m: float) -> None:
+    metrics = run("exp4", "proposed", calibration="oracle", tau_m=tau_m)
+    assert metrics["tau_exceed_s"] == 0.0
+    assert max(abs(metrics["tau_hat_min_nm"]), abs(metrics["tau_hat_max_nm"])) <= tau_m

@@ -26,7 +26,8 @@ def charging_metrics(rec: Recorder, line_start_s: float) -> dict[str, Any]:
 
     `joint_err_rise_line_s1` is how far the joint-error norm climbs in the first second of the line
     (Sec. 6.2.3: Theorem 2's error grows at 5-6 s, Theorem 1's does not), above its value when the
-    line starts; `joint_err_norm_max_s1` is the largest error norm in the run's first second.
+    line starts; `joint_err_norm_max_s1` and `_mean_s1` are the largest and the mean error norm in
+    the run's first second.
     `varsigma_hat_drift_last_s` is |varsigma_hat(end) - varsigma_hat(end - 1 s)| / varsigma_hat(end).
     """
     if rec.length == 0:
@@ -44,6 +45,7 @@ def charging_metrics(rec: Recorder, line_start_s: float) -> dict[str, Any]:
         "joint_err_norm_mean": float(joint_err.mean()),
         "joint_err_norm_final": float(joint_err[-1]),
         "joint_err_norm_max_s1": float(joint_err[t <= 1.0].max()),
+        "joint_err_norm_mean_s1": float(joint_err[t <= 1.0].mean()),
         "joint_err_rise_line_s1": _number(joint_err[line].max() - at_line if line.any() else np.nan),
         "ee_path_err_mean_mm": float(path_err_mm.mean()),
         "ee_path_err_max_mm": float(path_err_mm.max()),
