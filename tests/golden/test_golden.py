@@ -37,7 +37,8 @@ def _cases() -> list[Any]:
     for robot in ("lims_elbow", "zylon_6dof", "cdsm_3dof"):
         for row in json.loads(golden_path(robot).read_text()):
             tag = "-".join([robot, row["experiment"], row["controller"], row["calibration"],
-                            *(f"{k}={v:g}" for k, v in row["variant"].items())])
+                            *(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                              for k, v in row["variant"].items())])
             cases.append(pytest.param(robot, row, id=tag))
     return cases
 
