@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,6 +18,7 @@ from typing import Any
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import get_kit, robot_names
+from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
@@ -26,6 +28,8 @@ PLUGIN_COMMANDS = (
     "cdm_console.claims.cli",
     "cdm_console.studies.cli",
 )
+TOKEN_ENV, OBSERVER_TOKEN_ENV = "CDM_CONSOLE_TOKEN", "CDM_CONSOLE_OBSERVER_TOKEN"
+"""Environment variables `serve` takes its tokens from when --token / --observer-token are not given."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -59,10 +63,12 @@ def build_parser() -> argparse.ArgumentParser:
     params.add_argument("--json", action="store_true")
     params.set_defaults(func=cmd_params)
 
-    bench = sub.add_parser("bench", help="real-time factor of each experiment run headless")
+    bench = sub.add_parser("bench", help="real-time factor of each experiment, a reference and whole processes")
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--study", action="store_true",
+                       help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -76,13 +82,27 @@ def _add_serve_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)
     parser.add_argument("--controller", default=None)
+    parser.add_argument("--token", default=os.environ.get(TOKEN_ENV) or None,
+                        help=f"operator token (default ${TOKEN_ENV}, or random); required off loopback")
+    parser.add_argument("--observer-token", default=os.environ.get(OBSERVER_TOKEN_ENV) or None,
+                        help=f"observer token, view only (default ${OBSERVER_TOKEN_ENV}, or random)")
+    parser.add_argument("--require-token", action="store_true", help="require the tokens on loopback too")
+    parser.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
+                        help="another web origin allowed to connect (e.g. https://proxy.lab:443; repeatable)")
+    parser.add_argument("--single-operator", action="store_true",
+                        help="one operator tab steers at a time; the others watch until it hands over")
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
     """Start the console and block."""
+    from cdm_console.console.access import AccessControl
     from cdm_console.console.app import serve
 
-    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller)
+    access = AccessControl(args.host, token=args.token, observer_token=args.observer_token,
+                           require_token=args.require_token, allowed_origins=args.allow_origin,
+                           single_operator=args.single_operator)
+    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller,
+          access=access)
     return 0
 
 
@@ -103,6 +123,9 @@ def cmd_run(args: argparse.Namespace) -> int:
 
         writer = SessionWriter.open(sim, args.save, force=args.force)
     wall = run_to_end(sim, on_tick=writer.update if writer else None)
+    note = cold_cache_note()
+    if note:
+        print(note, file=sys.stderr)
     if writer is not None:
         writer.close(complete=True, ended_by="end" if sim.health.ok else "diverged")
     result = {
@@ -167,19 +190,16 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """Time every experiment of every (chosen) robot with its default controller (or all of them)."""
-    print(f"{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x real time':>12s}")
-    for robot in args.robot or robot_names():
-        kit = get_kit(robot)
-        controllers = kit.controllers if args.all_controllers else (kit.default_controller,)
-        kit.build(kit.default_experiment, kit.default_controller).step()  # load compiled kernels before timing
-        for experiment in kit.experiments:
-            for controller in controllers:
-                sim = kit.build(experiment, controller)
-                wall = run_to_end(sim)
-                print(f"{robot:12s} {experiment:14s} {controller:12s} {sim.t:7.1f} {wall:8.2f} "
-                      f"{sim.t / max(wall, 1e-9):12.1f}", flush=True)
-    return 0
+    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`),
+    or with --study the runs/s of a study grid on 1 and 2 Dask workers."""
+    if args.study:
+        from cdm_console.studies.bench import bench_study
+
+        bench_study()
+        return 0
+    from cdm_console.bench.command import cmd_bench as bench
+
+    return bench(args)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
