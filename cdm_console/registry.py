@@ -1,22 +1,26 @@
-"""Which robots the console ships, and how to build a run of each.
+"""Which robots the console knows (shipped and plug-in), and how to build a run of each.
 
 A robot kit is the one entry point the CLI and the console use for a robot: it lists the
 robot's controllers and experiments, declares their parameters and builds a `Simulation`.
-Kits are imported lazily so that `cdm-console run --robot X` loads only robot X.
+Shipped kits are imported lazily so that `cdm-console run --robot X` loads only robot X; plug-in
+kits and controllers come from entry points (see `cdm_console.plugins`).
 """
 
 from __future__ import annotations
 
 import importlib
+from collections.abc import Iterable
 from dataclasses import dataclass
-from pathlib import Path
+from functools import cache
 from typing import Any, Protocol
 
+from cdm_console import plugins
 from cdm_console.params import Param
+from cdm_console.plugins import ControllerPlugin
+from cdm_console.resources import ROBOTS_DIR
 from cdm_console.sim.simulation import Simulation
 
-#: Folder holding one sub-folder per robot (URDF + robot.yaml).
-ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+__all__ = ["ROBOTS_DIR", "RobotKit", "check_plugins", "controller_plugins", "get_kit", "robot_names"]
 
 
 class RobotKit(Protocol):
@@ -64,15 +68,59 @@ KITS: dict[str, KitEntry] = {
 }
 
 
+@cache
+def _plugin_kits() -> dict[str, RobotKit]:
+    return plugins.discover_kits(KITS)
+
+
+@cache
+def _plugin_controllers() -> dict[str, dict[str, ControllerPlugin]]:
+    return plugins.discover_controllers()
+
+
 def robot_names() -> list[str]:
-    """Names of every shipped robot."""
-    return sorted(KITS)
+    """Names of every robot: the shipped ones, then the plug-ins'."""
+    return [*sorted(KITS), *sorted(_plugin_kits())]
 
 
 def get_kit(name: str) -> RobotKit:
-    """The kit for robot `name`, or a ValueError listing the shipped robots."""
+    """The kit for robot `name`, or a ValueError listing the known robots."""
+    if name in _plugin_kits():
+        return _plugin_kits()[name]
     try:
         entry = KITS[name]
     except KeyError:
         raise ValueError(f"unknown robot {name!r}; available: {', '.join(robot_names())}") from None
     return getattr(importlib.import_module(entry.module), entry.attribute)
+
+
+def controller_plugins(robot: str, builtin: Iterable[str]) -> dict[str, ControllerPlugin]:
+    """Plug-in controllers for `robot`; one whose name is a built-in controller is reported and left out."""
+    builtin = set(builtin)
+    accepted = {}
+    for name, plugin in _plugin_controllers().get(robot, {}).items():
+        if name in builtin:
+            plugins.report(f"plug-in {name!r} (cdm_console.controllers): {robot} already has a controller "
+                           f"{name!r}; skipped")
+        else:
+            accepted[name] = plugin
+    return accepted
+
+
+def check_plugins() -> list[str]:
+    """Load every plug-in now and return every problem, one line each (also for robots that take no plug-ins)."""
+    names = robot_names()
+    for robot, by_name in _plugin_controllers().items():
+        if robot not in names:
+            for name in by_name:
+                plugins.report(f"plug-in {name!r} (cdm_console.controllers): unknown robot {robot!r}; "
+                               f"available: {', '.join(names)}")
+            continue
+        kit = get_kit(robot)
+        if not hasattr(kit, "plugin_controllers"):
+            for name in by_name:
+                plugins.report(f"plug-in {name!r} (cdm_console.controllers): robot {robot} takes no plug-in "
+                               "controllers")
+            continue
+        _ = kit.plugin_controllers
+    return plugins.problems()

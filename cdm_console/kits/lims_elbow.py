@@ -15,7 +15,8 @@ from cdm_console.model.lims.cables import ideal_fkin
 from cdm_console.model.lims.description import LimsDescription, load_lims_description
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
-from cdm_console.registry import ROBOTS_DIR
+from cdm_console.plugins import ControllerPlugin, report
+from cdm_console.registry import ROBOTS_DIR, controller_plugins
 from cdm_console.sim.lims.params import RIG_PARAMS
 from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
@@ -33,7 +34,6 @@ class LimsKit:
     """Entry point for the CLI and the console (see `cdm_console.registry.RobotKit`)."""
 
     name = "lims_elbow"
-    controllers = tuple(CONTROLLERS)
     default_controller = "proposed"
     default_experiment = "exp1"
     #: Metrics of `cdm-console run --experiment all --table` (the paper's, plus bound and slack summaries).
@@ -55,6 +55,33 @@ class LimsKit:
         """The validated robot file."""
         return load_lims_description(self.robot_file)
 
+    @cached_property
+    def plugin_controllers(self) -> dict[str, ControllerPlugin]:
+        """Plug-in controllers for this robot whose declarations fit it (the others are reported and left out)."""
+        accepted = {}
+        for name, plugin in controller_plugins(self.name, CONTROLLERS).items():
+            try:
+                self._declare(name, plugin.params, plugin.presets, self.default_experiment)
+            except (RobotFileError, ParamError, ValueError) as exc:
+                report(f"plug-in {name!r} (cdm_console.controllers): does not fit {self.name}: {exc}")
+            else:
+                accepted[name] = plugin
+        return accepted
+
+    @property
+    def controllers(self) -> tuple[str, ...]:
+        """The shipped controllers, then the plug-ins'."""
+        return (*CONTROLLERS, *self.plugin_controllers)
+
+    def _controller(self, name: str) -> tuple[Any, tuple[Param, ...], dict[str, Any]]:
+        """(factory, declared parameters, preset values) of controller `name`."""
+        require_choice("controller", name, self.controllers)
+        if name in CONTROLLERS:
+            factory, params = CONTROLLERS[name]
+            return factory, params, self.description.controller_presets.get(name, {}).get("values", {})
+        plugin = self.plugin_controllers[name]
+        return plugin.factory, plugin.params, dict(plugin.presets)
+
     @property
     def title(self) -> str:
         """Display name."""
@@ -72,10 +99,18 @@ class LimsKit:
 
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
-        require_choice("controller", controller, CONTROLLERS)
-        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
+        _, params, preset = self._controller(controller)
+        return self._declare(controller, params, preset, experiment)
+
+    def _declare(self, controller: str, params: tuple[Param, ...], preset: dict[str, Any],
+                 experiment: str) -> list[Param]:
+        """Rig, trajectory and `params`, defaults from `preset`, the experiment's values and its first variant."""
+        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS)}
+        for p in params:
+            if p.name in declared:
+                raise ParamError(f"parameter {p.name!r} is already declared by the rig or the trajectory")
+            declared[p.name] = p
         entry = self.experiment(experiment)
-        preset = self.description.controller_presets.get(controller, {}).get("values", {})
         variants = entry.get("variants") or [{}]
         layers = (
             (f"controllers.{controller}.values", preset, True),
@@ -96,7 +131,7 @@ class LimsKit:
 
     @staticmethod
     def _declared_anywhere(name: str) -> bool:
-        """Experiment values may address parameters of one controller only (e.g. tau_m)."""
+        """Experiment values may address parameters of one shipped controller only (e.g. its gains)."""
         return any(name == p.name for _, params in CONTROLLERS.values() for p in params)
 
     def duration_s(self, experiment: str) -> float:
@@ -138,7 +173,7 @@ class LimsKit:
         params = ParamSet.of(self.declared_params(experiment, controller))
         for name, value in (overrides or {}).items():
             params.set(name, value)
-        factory = CONTROLLERS[controller][0]
+        factory = self._controller(controller)[0]
         return LimsSimulation(
             self.description, factory, controller, experiment, params,
             self.knowledge(params, calibration), self.duration_s(experiment),

@@ -13,10 +13,11 @@ from string import Template
 from typing import Any
 
 from cdm_console import __version__
+from cdm_console.resources import STATIC_DIR
 from cdm_console.sessions.paper_plots import draw_paper_figures
 from cdm_console.sessions.session import Session
 
-TEMPLATE = Path(__file__).resolve().parents[2] / "static" / "report" / "report.html"
+TEMPLATE = STATIC_DIR / "report" / "report.html"
 
 
 class _Html(str):

@@ -1,7 +1,7 @@
 """Where sessions live on disk and which names they may have.
 
-A session is a folder `<root>/<name>/` holding `session.yaml`. The root is the repository's
-`sessions/` folder unless the environment variable `CDM_CONSOLE_SESSIONS` names another. Names are
+A session is a folder `<root>/<name>/` holding `session.yaml`. The root is `CDM_CONSOLE_SESSIONS` if set,
+else the source checkout's `sessions/` folder, else the user's data directory. Names are
 validated here, once, so that no command can escape the root or overwrite a session by accident.
 """
 
@@ -12,10 +12,12 @@ import re
 import shutil
 from pathlib import Path
 
+from cdm_console.resources import DEFAULT_SESSIONS_DIR
+
 #: Environment variable that overrides the default sessions root.
 ROOT_ENV = "CDM_CONSOLE_SESSIONS"
-#: Default root: the repository's `sessions/` folder.
-DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "sessions"
+#: Default root: the checkout's `sessions/` folder, else the user's data directory (see `resources`).
+DEFAULT_ROOT = DEFAULT_SESSIONS_DIR
 #: File whose presence makes a folder a session.
 META_FILE = "session.yaml"
 #: Names under the root that belong to other features (calibrations live in sessions/calibrations/).

@@ -19,8 +19,9 @@ from cdm_console.model.cdsm.geometry import ArmGeometry
 from cdm_console.model.cdsm.regressor import paper_parameters
 from cdm_console.model.cdsm.routing import CableRouting
 from cdm_console.model.robot_file import Quantity, RobotFileError, Scalar, load_yaml, validate
+from cdm_console.resources import ROBOTS_DIR
 
-ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "cdsm_3dof"
+ROBOT_DIR = ROBOTS_DIR / "cdsm_3dof"
 @dataclass(frozen=True)
 class Link:
     """Inertial data of one link (Table 2) in our link frame: origin at its joint, x along the link."""

@@ -13,8 +13,10 @@ from typing import Any
 import numpy as np
 import yaml
 
+from cdm_console.resources import ROBOTS_DIR
+
 #: Folder of this robot's files.
-ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "zylon_6dof"
+ROBOT_DIR = ROBOTS_DIR / "zylon_6dof"
 
 #: Units the file may use, with their factor to SI.
 _UNITS: dict[str, float] = {

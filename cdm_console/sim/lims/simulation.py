@@ -26,6 +26,7 @@ from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, enc
 from cdm_console.params import ParamSet
 from cdm_console.sim.lims import kernel
 from cdm_console.sim.lims.metrics import lims_metrics, mae_between
+from cdm_console.sim.lims.params import RIG_PARAMS
 from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 from cdm_console.sim.lims.view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
@@ -58,6 +59,8 @@ COLUMN_UNITS = {
 
 #: Beyond these the run is declared diverged (the mechanism's range is +-90 deg, Assumption 3).
 THETA_LIMIT_RAD = math.radians(120.0)
+#: Plant, sensor and disturbance parameters; every other non-trajectory parameter belongs to the controller.
+RIG_PARAM_NAMES = frozenset(p.name for p in RIG_PARAMS)
 TENSION_LIMIT_N = 5000.0
 
 
@@ -214,7 +217,7 @@ class LimsSimulation:
             load_changed |= name == "load_kg"
             trajectory_changed |= group == "trajectory"
             plant_changed |= group in ("plant truth", "non-idealities", "disturbance", "load")
-            controller_changed |= group in ("joint loop", "cable loop", "differentiator", "adaptation")
+            controller_changed |= name not in RIG_PARAM_NAMES and group != "trajectory"
         if load_changed:
             self.dynamics = ElbowDynamics(build_model(self.description, self.params["load_kg"]))
             self.plant.dynamics = self.view.dynamics = self.dynamics

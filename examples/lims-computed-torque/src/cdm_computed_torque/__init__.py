@@ -1,0 +1,1 @@
+"""Example cdm-console plug-in: a computed-torque controller for the LIMS elbow."""
