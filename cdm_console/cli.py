@@ -14,9 +14,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from cdm_console import __version__
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
-from cdm_console.registry import get_kit, robot_names
+from cdm_console.registry import check_plugins, get_kit, robot_names
+from cdm_console.resources import SESSIONS_HELP
 from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
@@ -25,7 +27,8 @@ PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser."""
-    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__)
+    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__, epilog=SESSIONS_HELP + ".")
+    parser.add_argument("--version", action="version", version=f"cdm-console {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     serve = sub.add_parser("serve", help="start the browser console (default)")
@@ -181,9 +184,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the `cdm-console` script."""
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
+    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
+    for problem in check_plugins():
+        print(f"cdm-console: {problem}", file=sys.stderr)
     try:
         return args.func(args)
     except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:

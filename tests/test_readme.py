@@ -20,6 +20,8 @@ def test_readme_has_exactly_two_setup_commands() -> None:
     run, test = commands
     assert run.strip().endswith("cdm-console")  # starts the console on its default (LIMS elbow, running)
     assert "chromium" in test and "[test]" in test and test.strip().endswith("pytest")
+    examples = sorted(p.parent.name for p in (ROOT / "examples").glob("*/pyproject.toml"))
+    assert examples and all(f"-e examples/{name}" in test for name in examples)  # CI installs every example
 
 
 def test_ci_runs_the_readme_test_command_and_nothing_else() -> None:
