@@ -61,8 +61,8 @@ class LimsKit:
         accepted = {}
         for name, plugin in controller_plugins(self.name, CONTROLLERS).items():
             try:
-                self._declare(name, plugin.params, plugin.presets, self.default_experiment)
-            except (RobotFileError, ParamError, ValueError) as exc:
+                _check_plugin(plugin)
+            except ParamError as exc:
                 report(f"plug-in {name!r} (cdm_console.controllers): does not fit {self.name}: {exc}")
             else:
                 accepted[name] = plugin
@@ -75,10 +75,10 @@ class LimsKit:
 
     def _controller(self, name: str) -> tuple[Any, tuple[Param, ...], dict[str, Any]]:
         """(factory, declared parameters, preset values) of controller `name`."""
-        require_choice("controller", name, self.controllers)
         if name in CONTROLLERS:
             factory, params = CONTROLLERS[name]
             return factory, params, self.description.controller_presets.get(name, {}).get("values", {})
+        require_choice("controller", name, self.controllers)
         plugin = self.plugin_controllers[name]
         return plugin.factory, plugin.params, dict(plugin.presets)
 
@@ -105,11 +105,7 @@ class LimsKit:
     def _declare(self, controller: str, params: tuple[Param, ...], preset: dict[str, Any],
                  experiment: str) -> list[Param]:
         """Rig, trajectory and `params`, defaults from `preset`, the experiment's values and its first variant."""
-        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS)}
-        for p in params:
-            if p.name in declared:
-                raise ParamError(f"parameter {p.name!r} is already declared by the rig or the trajectory")
-            declared[p.name] = p
+        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *params)}
         entry = self.experiment(experiment)
         variants = entry.get("variants") or [{}]
         layers = (
@@ -193,6 +189,13 @@ class LimsKit:
             if values is not None and index is not None and index < len(values) and values[index] is not None:
                 result[metric] = values[index]
         return result
+
+
+def _check_plugin(plugin: ControllerPlugin) -> None:
+    """A plug-in's parameters must not re-declare the rig's or the trajectory's, and its presets must be valid."""
+    declared = ParamSet.of((*RIG_PARAMS, *TRAJECTORY_PARAMS, *plugin.params))  # refuses a name declared twice
+    for name, value in plugin.presets.items():
+        declared.checked(name, value)
 
 
 KIT = LimsKit()
