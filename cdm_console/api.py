@@ -20,6 +20,7 @@ A robot kit (`cdm_console.kits` entry point) implements `RobotKit` plus `urdf_pa
 drawn by the console) and builds `Simulation`s: `snapshot()` returns a `Snapshot` (joint angles
 by URDF joint name, `CableView`s, named scalar signals) and `plot_specs()` the `PlotSpec`s of the
 live plots; `ParamChanges` gives a kit the same live-change behaviour as the shipped robots.
+`get_kit`, `robot_names` and `check_plugins` look robots up as the console does (for a plug-in's tests).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from cdm_console.model.lims.drive import DriveCommand
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet
 from cdm_console.plugins import ControllerPlugin
-from cdm_console.registry import RobotKit
+from cdm_console.registry import RobotKit, check_plugins, get_kit, robot_names
 from cdm_console.sim.param_changes import ParamChanges
 from cdm_console.sim.recorder import Recorder
 from cdm_console.sim.simulation import (
@@ -74,5 +75,8 @@ __all__ = [
     "RobotKit",
     "Simulation",
     "Snapshot",
+    "check_plugins",
+    "get_kit",
+    "robot_names",
     "saturate",
 ]

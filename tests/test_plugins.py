@@ -11,6 +11,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 
@@ -99,3 +100,12 @@ def test_the_console_starts_with_every_shipped_robot_and_controller(plugin_env: 
     assert result["controllers"][:3] == ["proposed", "pid", "kinematics"]
     assert not {"pid", "too_stiff", "wrong_robot"} & set(result["controllers"][3:])
     assert len(result["problems"]) == len(EXPECTED)
+
+
+def test_the_examples_import_nothing_private() -> None:
+    """A plug-in sees only `cdm_console.api`, so a change to any other module cannot break it."""
+    root = Path(__file__).resolve().parents[1] / "examples"
+    imports = [(path.name, line.strip()) for path in root.glob("*/**/*.py")
+               for line in path.read_text(encoding="utf-8").splitlines()
+               if line.lstrip().startswith(("from cdm_console", "import cdm_console"))]
+    assert imports and all(line.startswith("from cdm_console.api import") for _, line in imports), imports

@@ -8,8 +8,7 @@ import sys
 
 import pytest
 
-from cdm_console.api import ParamSet
-from cdm_console.registry import check_plugins, get_kit
+from cdm_console.api import ParamSet, check_plugins, get_kit
 
 
 def _cli(*args: str) -> str:
