@@ -1,0 +1,74 @@
+"""The two example plug-ins in a real browser: the computed-torque controller and the planar arm, tuned live.
+
+Both come from `examples/` (installed by the README's test command), through entry points only.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+
+import pytest
+from playwright.sync_api import Locator, Page
+
+from cdm_console.console.app import ConsoleApp
+
+from .operator import canvas_pixels, choose, open_tab, slider
+from .test_console import sees, wait_for
+
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
+
+
+def _running(app: ConsoleApp, robot: str, controller: str) -> bool:
+    spec = app.runtime.spec
+    return spec is not None and spec.robot == robot and spec.controller == controller and app.scene is not None
+
+
+def _label(page: Page, text: str) -> Locator:
+    return page.locator("label").filter(has_text=re.compile(f"^{re.escape(text)}$")).first
+
+
+def _type(page: Page, label: str, value: str) -> None:
+    _, box = slider(page, label)
+    box.fill(value)
+    box.press("Enter")
+
+
+def test_the_example_controller_is_chosen_and_its_gain_changed_live(console: ConsoleApp, page: Page) -> None:
+    open_tab(page, "Run")
+    _label(page, "Controller").wait_for(timeout=60_000)  # a loaded machine may take a while to fill the panel
+    choose(page, "Controller", "computed_torque")
+    wait_for(lambda: _running(console, "lims_elbow", "computed_torque"), timeout_s=60)
+    open_tab(page, "Tune")
+    sees(page, "computed_torque · exp1")
+    _type(page, "wn [rad/s]", "60")
+    wait_for(lambda: console.runtime.sim.controller.kp == pytest.approx(3600.0))  # Kp = wn², at the next tick
+    t = console.runtime.status().t
+    wait_for(lambda: console.runtime.status().t > t + 0.2)  # and the run goes on with it
+    open_tab(page, "Run")
+    choose(page, "Controller", "proposed")  # leave the shared console as the other tests expect it
+    wait_for(lambda: _running(console, "lims_elbow", "proposed"), timeout_s=60)
+
+
+def test_the_example_robot_runs_and_is_tuned_in_the_browser(console: ConsoleApp, page: Page) -> None:
+    open_tab(page, "Run")
+    _label(page, "Robot").wait_for(timeout=60_000)
+    choose(page, "Robot", "planar_arm")
+    wait_for(lambda: _running(console, "planar_arm", "pd_gravity"), timeout_s=60)
+    page.locator("label").filter(has_text="Loop at end").click()  # a 4 s run: keep it running while tuning
+    wait_for(lambda: console.runtime.loop_at_end)
+    wait_for(lambda: console.runtime.status().t > 0.5, timeout_s=60)
+    snap = console.runtime.frame
+    assert snap is not None and len(snap.cables) == 4 and min(c.tension_n for c in snap.cables) > 0.0
+    time.sleep(1.0)  # let the software renderer draw the new robot
+    assert canvas_pixels(page).std() > 5.0, "the 3D view is blank"
+    open_tab(page, "Tune")
+    for group in ("joint loop", "cable loop", "trajectory", "plant truth"):
+        sees(page, group)
+    _type(page, "kp1 [N·m/rad]", "80")
+    wait_for(lambda: console.runtime.sim.controller.kp[0] == pytest.approx(80.0))
+    open_tab(page, "Run")
+    page.locator("label").filter(has_text="Loop at end").click()
+    wait_for(lambda: not console.runtime.loop_at_end)
+    choose(page, "Robot", "lims_elbow")
+    wait_for(lambda: console.runtime.spec is not None and console.runtime.spec.robot == "lims_elbow", timeout_s=60)
