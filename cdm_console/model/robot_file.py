@@ -93,15 +93,15 @@ def validate(data: Mapping[str, Any], schema: Schema, path: Path, prefix: str = 
         if key not in data:
             if getattr(spec, "optional", False):
                 continue
-            raise RobotFileError(f"{path}: {field}: missing; expected {_expectation(spec)}")
+            raise RobotFileError(f"{path}: {field}: missing; expected {expectation(spec)}")
         value = data[key]
         if isinstance(spec, Quantity):
             result[key] = _quantity(value, spec, path, field)
         elif isinstance(spec, Scalar):
             if isinstance(value, bool) and bool not in spec.types:
-                raise RobotFileError(f"{path}: {field}: expected {_expectation(spec)}, got {value!r}")
+                raise RobotFileError(f"{path}: {field}: expected {expectation(spec)}, got {value!r}")
             if not isinstance(value, spec.types):
-                raise RobotFileError(f"{path}: {field}: expected {_expectation(spec)}, got {value!r}")
+                raise RobotFileError(f"{path}: {field}: expected {expectation(spec)}, got {value!r}")
             result[key] = value
         else:
             if not isinstance(value, dict):
@@ -110,7 +110,8 @@ def validate(data: Mapping[str, Any], schema: Schema, path: Path, prefix: str = 
     return result
 
 
-def _expectation(spec: Any) -> str:
+def expectation(spec: Any) -> str:
+    """What a schema entry accepts, in words (for refusals and the robot-file reference)."""
     if isinstance(spec, Quantity):
         units = " or ".join(DIMENSIONS[spec.dimension])
         sign = " > 0" if spec.positive else (" >= 0" if spec.nonnegative else "")
@@ -121,7 +122,7 @@ def _expectation(spec: Any) -> str:
 
 
 def _quantity(value: Any, spec: Quantity, path: Path, field: str) -> float:
-    expected = _expectation(spec)
+    expected = expectation(spec)
     if not isinstance(value, dict) or "value" not in value or "unit" not in value:
         raise RobotFileError(f"{path}: {field}: expected {expected}, got {value!r}")
     extra = sorted(set(value) - {"value", "unit", "source", "note"})
