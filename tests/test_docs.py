@@ -1,4 +1,4 @@
-"""The documentation in docs/ is current: the plug-in guide's files are the example's, the robot-file reference the schemas'."""
+"""docs/ is current: the plug-in guide's files are the example's, the robot-file reference is the schemas'."""
 
 from __future__ import annotations
 

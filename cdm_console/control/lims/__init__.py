@@ -1,1 +1,1 @@
-"""Controllers of the LIMS elbow: the proposed hierarchical controller and the two baselines."""
+"""What the LIMS elbow is told: the proposed hierarchical controller, the two baselines and their cable loop."""
