@@ -7,19 +7,17 @@ through a `.pth` file (nothing is downloaded), and the wheel's `cdm_console` com
 from __future__ import annotations
 
 import os
-import re
 import shutil
-import signal
 import subprocess
 import sys
 import sysconfig
-import time
-import urllib.request
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from .serving import serve_and_stop
+
+ROOT = Path(__file__).resolve().parents[2]
 #: What a build needs from the checkout.
 SOURCES = ("cdm_console", "robots", "static", "pyproject.toml", "setup.py", "README.md")
 
@@ -80,20 +78,4 @@ def test_version_help_and_a_headless_run_from_tmp(venv: Path, tmp_path: Path) ->
 def test_serve_from_tmp(venv: Path, tmp_path: Path) -> None:
     process = subprocess.Popen([venv / "cdm-console", "serve", "--port", "0"], cwd=tmp_path, env=_env(tmp_path),
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        line = ""
-        deadline = time.monotonic() + 120
-        while "serving" not in line:
-            assert time.monotonic() < deadline and process.poll() is None, "serve did not start"
-            line = process.stdout.readline() if process.stdout else ""
-        match = re.search(r"serving lims_elbow at http://127\.0\.0\.1:(\d+)", line)
-        assert match, line
-        with urllib.request.urlopen(f"http://127.0.0.1:{match.group(1)}", timeout=30) as response:
-            assert response.status == 200
-        process.send_signal(signal.SIGINT)
-        process.communicate(timeout=60)
-        assert process.returncode == 0
-    finally:
-        if process.poll() is None:
-            process.kill()
-            process.wait()
+    serve_and_stop(process, r"serving lims_elbow at http://127\.0\.0\.1:(\d+)")
