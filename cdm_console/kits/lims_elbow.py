@@ -7,7 +7,6 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from cdm_console.calibration import store as calibration_store
 from cdm_console.control.lims import kinematics, pid, proposed
 from cdm_console.control.lims.knowledge import ElbowKnowledge
 from cdm_console.control.trajectories import TRAJECTORY_PARAMS
@@ -17,7 +16,7 @@ from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.plugins import ControllerPlugin, report
 from cdm_console.registry import ROBOTS_DIR, controller_plugins
-from cdm_console.sim.lims.params import RIG_PARAMS
+from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
 CONTROLLERS = {
@@ -61,12 +60,18 @@ class LimsKit:
         accepted = {}
         for name, plugin in controller_plugins(self.name, CONTROLLERS).items():
             try:
-                _check_plugin(plugin)
+                self._check_plugin(plugin)
             except ParamError as exc:
                 report(f"plug-in {name!r} (cdm_console.controllers): does not fit {self.name}: {exc}")
             else:
                 accepted[name] = plugin
         return accepted
+
+    def _check_plugin(self, plugin: ControllerPlugin) -> None:
+        """Its parameters must not re-declare the rig's or the trajectory's, and its presets must be valid."""
+        declared = ParamSet.of((*rig_params(self.description), *TRAJECTORY_PARAMS, *plugin.params))  # no twice
+        for name, value in plugin.presets.items():
+            declared.checked(name, value)
 
     @property
     def controllers(self) -> tuple[str, ...]:
@@ -105,7 +110,7 @@ class LimsKit:
     def _declare(self, controller: str, params: tuple[Param, ...], preset: dict[str, Any],
                  experiment: str) -> list[Param]:
         """Rig, trajectory and `params`, defaults from `preset`, the experiment's values and its first variant."""
-        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *params)}
+        declared = {p.name: p for p in (*rig_params(self.description), *TRAJECTORY_PARAMS, *params)}
         entry = self.experiment(experiment)
         variants = entry.get("variants") or [{}]
         layers = (
@@ -142,6 +147,8 @@ class LimsKit:
         elif calibration == "oracle":
             kin = true_fkin(params, d)
         else:
+            from cdm_console.calibration import store as calibration_store  # scipy: only for saved calibrations
+
             saved = calibration_store.resolve(self.name, calibration)
             kin = saved.kinematics(ideal_fkin(d.n_segments, d.d_m, d.rho_m))
             calibration = saved.id
@@ -189,13 +196,6 @@ class LimsKit:
             if values is not None and index is not None and index < len(values) and values[index] is not None:
                 result[metric] = values[index]
         return result
-
-
-def _check_plugin(plugin: ControllerPlugin) -> None:
-    """A plug-in's parameters must not re-declare the rig's or the trajectory's, and its presets must be valid."""
-    declared = ParamSet.of((*RIG_PARAMS, *TRAJECTORY_PARAMS, *plugin.params))  # refuses a name declared twice
-    for name, value in plugin.presets.items():
-        declared.checked(name, value)
 
 
 KIT = LimsKit()

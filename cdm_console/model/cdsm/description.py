@@ -70,6 +70,10 @@ class CdsmDescription:
     routing_error_seed: int
     path: dict[str, float]
     presets: dict[str, dict[str, Any]]
+    file: Path
+    """The robot file this was loaded from."""
+    urdf_path: Path
+    """The URDF named by the file (next to it); the plant's Pinocchio model is built from it."""
 
     def paper_pi(self, friction: float) -> np.ndarray:
         """pi (A5) of these links with joint viscous friction `friction`."""
@@ -113,6 +117,7 @@ SCHEMA: dict[str, Any] = {
              "centre_y": _q("length", signed=True), "arc_duration": _q("time"), "line_length": _q("length"),
              "line_duration": _q("time"), "initial_error": _q("angle", nonnegative=True)},
     "controllers": {"theorem1": _PRESET, "theorem2": _PRESET, "pid": _PRESET},
+    "claims": Scalar((list,), optional=True),
 }
 """What robot.yaml may contain (validated by cdm_console.model.robot_file, quantities to SI)."""
 
@@ -206,4 +211,6 @@ def load_description(path: Path = ROBOT_DIR / "robot.yaml") -> CdsmDescription:
         routing_error_seed=int(data["plant_truth"]["routing_error_seed"]),
         path=data["path"],
         presets=data["controllers"],
+        file=path,
+        urdf_path=path.parent / data["urdf"],
     )

@@ -36,7 +36,6 @@ SCHEMA = {
     },
     "actuator": {
         "drum_inertia": Quantity("inertia"),
-        "gear_ratio": Quantity("ratio"),
     },
     "sensors": {
         "joint_encoder_bits": Quantity("count"),
@@ -63,6 +62,7 @@ SCHEMA = {
     },
     "controllers": Scalar((dict,)),
     "experiments": Scalar((dict,)),
+    "claims": Scalar((list,), optional=True),
 }
 
 

@@ -25,8 +25,8 @@ from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
 from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, encoder_step, quantise
 from cdm_console.params import ParamSet
 from cdm_console.sim.lims import kernel
-from cdm_console.sim.lims.metrics import lims_metrics, mae_between
-from cdm_console.sim.lims.params import RIG_PARAMS
+from cdm_console.sim.lims.metrics import lims_metrics
+from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 from cdm_console.sim.lims.view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
@@ -59,8 +59,6 @@ COLUMN_UNITS = {
 
 #: Beyond these the run is declared diverged (the mechanism's range is +-90 deg, Assumption 3).
 THETA_LIMIT_RAD = math.radians(120.0)
-#: Plant, sensor and disturbance parameters; every other non-trajectory parameter belongs to the controller.
-RIG_PARAM_NAMES = frozenset(p.name for p in RIG_PARAMS)
 TENSION_LIMIT_N = 5000.0
 
 
@@ -91,6 +89,8 @@ class LimsSimulation:
         self.control_dt = 1.0 / description.joint_loop_hz
         self.view = LimsView(description)
         self.changes = ParamChanges(params)
+        #: Plant, sensor and disturbance parameters; every other non-trajectory one belongs to the controller.
+        self._rig_names = frozenset(p.name for p in rig_params(description))
         self.reset()
 
     # -- Simulation protocol -------------------------------------------------------------------
@@ -117,7 +117,6 @@ class LimsSimulation:
         self.pc_motor_encoder = DifferencingEncoder(counts_step(p["motor_encoder_counts"]), self.control_dt)
         self.delay_line: deque[DriveCommand] = deque()
         self.recorder = Recorder(COLUMNS, capacity=max(1024, int(self.duration_s / self.control_dt) + 8))
-        self._last_output: Any = None
 
     def step(self) -> None:
         """One control tick; a diverged run does nothing more."""
@@ -137,7 +136,6 @@ class LimsSimulation:
         measurement = Measurement(theta_m, dtheta_m, q_meas, dq_meas, raw)
         tau_m = p["tau_m"]
         out = self.controller.step(measurement, reference, tau_m)
-        self._last_output = out
         f1, f2 = plant.tensions()
         resolution = p["tension_resolution_n"]
         f1_m, f2_m = quantise(f1, resolution), quantise(f2, resolution)
@@ -153,12 +151,31 @@ class LimsSimulation:
             s.theta, s.dtheta, s.q, s.dq, f1, f2, plant.cable_torque(), hand_force, contact,
         ])
         self.delay_line.append(out.command)
-        delay_ticks = round(p.si("drive_delay_ms") / self.control_dt)
         # The drive acts on the command sent delay_ticks ago (the first one until then).
-        command = self.delay_line.popleft() if len(self.delay_line) > delay_ticks else self.delay_line[0]
+        command = self.delay_line.popleft() if len(self.delay_line) > self.delay_ticks() else self.delay_line[0]
         plant.advance(command, self.control_dt)
         self.t = plant.t
         self._check_health()
+
+    def step_many(self, n: int) -> None:
+        """n control ticks, as n calls of `step`: in one compiled call where the run allows it
+        (`sim.lims.compiled_run`), else tick by tick."""
+        from cdm_console.sim.lims import compiled_run  # imports this module
+
+        if not self.health.ok or n <= 0:
+            return
+        self._follow(self.changes.apply(self.t))
+        if compiled_run.run(self, n):
+            self._check_health()
+            return
+        for _ in range(n):
+            self.step()
+            if not self.health.ok:
+                return
+
+    def delay_ticks(self) -> int:
+        """Control periods between a command and the drive acting on it."""
+        return round(self.params.si("drive_delay_ms") / self.control_dt)
 
     def set_param(self, name: str, value: Any) -> Any:
         """Validate now, apply at the next tick; returns the validated value."""
@@ -200,10 +217,8 @@ class LimsSimulation:
 
     def metrics(self) -> dict[str, Any]:
         """Metrics of the run so far (see `lims_metrics`)."""
-        result = lims_metrics(self.recorder, self.description.slack_limit_n, self.control_dt, self.plant.stick)
-        if self.mae_window_s is not None and result:
-            result["mae_deg_window"] = mae_between(self.recorder, *self.mae_window_s)
-        return result
+        return lims_metrics(self.recorder, self.description.slack_limit_n, self.control_dt, self.plant.stick,
+                            self.mae_window_s)
 
     # -- internals ------------------------------------------------------------------------------
 
@@ -217,7 +232,7 @@ class LimsSimulation:
             load_changed |= name == "load_kg"
             trajectory_changed |= group == "trajectory"
             plant_changed |= group in ("plant truth", "non-idealities", "disturbance", "load")
-            controller_changed |= name not in RIG_PARAM_NAMES and group != "trajectory"
+            controller_changed |= name not in self._rig_names and group != "trajectory"
         if load_changed:
             self.dynamics = ElbowDynamics(build_model(self.description, self.params["load_kg"]))
             self.plant.dynamics = self.view.dynamics = self.dynamics
@@ -267,19 +282,28 @@ class LimsSimulation:
         return Stick(angle, float(np.linalg.norm(dtip)), p["stick_break_n"], blocks_decreasing=theta_now >= angle,
                      stiffness_n_per_m=p["stick_stiffness"])
 
-    def _update_hand(self, t: float) -> None:
-        """The console's drag wins; otherwise the scripted hand of Experiment 4 (if any)."""
-        p, hand = self.params, self.plant.hand
+    def console_hand(self) -> np.ndarray | None:
+        """Where the console's drag pulls the tip (None when nobody drags)."""
+        return self._console_hand
+
+    def scripted_hand_active(self) -> bool:
+        """Whether the scripted hand of Experiment 4 pulls at some time."""
+        return self.params["drag_amplitude_deg"] > 0.0
+
+    def hand_target(self, t: float) -> np.ndarray | None:
+        """The hand at time t: the console's drag wins; otherwise the scripted hand of Experiment 4 (if any)."""
         if self._console_hand is not None:
-            hand.target_world_m = self._console_hand
-            return
+            return self._console_hand
+        p = self.params
         amplitude = math.radians(p["drag_amplitude_deg"])
         phase = (t - p["drag_start_s"]) / p["drag_period_s"]
         if amplitude <= 0.0 or not 0.0 <= phase <= 1.0:
-            hand.target_world_m = None
-            return
+            return None
         hand_angle = amplitude * math.sin(2.0 * math.pi * phase)
-        hand.target_world_m, _ = self.dynamics.tip_kinematics(hand_angle)
+        return self.dynamics.tip_kinematics(hand_angle)[0]
+
+    def _update_hand(self, t: float) -> None:
+        self.plant.hand.target_world_m = self.hand_target(t)
 
     def _check_health(self) -> None:
         s = self.plant.state
