@@ -37,6 +37,11 @@ class PlanarArmKit:
         return self.description.title
 
     @property
+    def robot_file(self) -> Path:
+        """Its robot.yaml (where `cdm-console claims` reads the claims)."""
+        return self.description.path
+
+    @property
     def urdf_path(self) -> Path:
         """The URDF the console draws."""
         return self.description.urdf_path

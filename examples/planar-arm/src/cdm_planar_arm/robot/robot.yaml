@@ -41,3 +41,15 @@ experiments:
     target_deg: [-30.0, 45.0]
     move_time_s: 1.5
     variants: [{load_kg: 0.0}, {load_kg: 0.2}]
+
+claims:                        # this robot's own design claims, checked as the papers' are (cdm-console claims)
+  - id: reach.no_slack
+    claim: "no cable of either pair goes slack on the reach, even with 0.2 kg at the tip"
+    where: "design: tau_limit below 2 r_j F0 (gains.torque_limit_nm)"
+    check: "reach[load_kg=0.2].pd_gravity.min_tension_n > 0"
+  - id: reach.settles
+    claim: "the arm ends within 0.2 deg of its target"
+    where: "design: gravity compensation plus PD, README"
+    value: "reach[load_kg=0].pd_gravity.final_err_deg"
+    paper: 0.2
+    check: "value < paper"
