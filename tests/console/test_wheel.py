@@ -7,15 +7,17 @@ through a `.pth` file (nothing is downloaded), and the wheel's `cdm_console` com
 from __future__ import annotations
 
 import os
+import re
 import shutil
+import signal
 import subprocess
 import sys
 import sysconfig
+import time
+import urllib.request
 from pathlib import Path
 
 import pytest
-
-from .serving import serve_and_stop
 
 ROOT = Path(__file__).resolve().parents[2]
 #: What a build needs from the checkout.
@@ -46,6 +48,32 @@ def venv(tmp_path_factory: pytest.TempPathFactory) -> Path:
     deps = sysconfig.get_paths()["purelib"]
     Path(site, "_test_dependencies.pth").write_text(f"import site; site.addsitedir({deps!r})\n")
     return env / "bin"
+
+
+def serve_and_stop(process: subprocess.Popen[str], url_pattern: str, timeout_s: float = 120.0) -> str:
+    """Wait for `serving ... at URL` matching `url_pattern` (one group: the port), GET the page, SIGINT.
+
+    Returns stderr; kills the process if anything fails on the way.
+    """
+    try:
+        line = ""
+        deadline = time.monotonic() + timeout_s
+        while "serving" not in line:
+            assert time.monotonic() < deadline and process.poll() is None, "serve did not start"
+            line = process.stdout.readline() if process.stdout else ""
+        match = re.search(url_pattern, line)
+        assert match, line
+        with urllib.request.urlopen(f"http://127.0.0.1:{match.group(1)}", timeout=30) as response:
+            assert response.status == 200
+        process.send_signal(signal.SIGINT)
+        # communicate() drains both pipes while waiting: a full pipe must not hold the exit up.
+        _, stderr = process.communicate(timeout=60)
+        assert process.returncode == 0
+        return stderr
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
 
 
 def _env(tmp_path: Path) -> dict[str, str]:
