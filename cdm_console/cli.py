@@ -18,7 +18,7 @@ from typing import Any
 from cdm_console import __version__
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
-from cdm_console.registry import check_plugins, get_kit, robot_names
+from cdm_console.registry import check_plugins, get_kit, robot_choices
 from cdm_console.resources import SESSIONS_HELP
 from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
@@ -45,7 +45,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve.set_defaults(func=cmd_serve)
 
     run = sub.add_parser("run", help="run an experiment headless and print its metrics")
-    run.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    run.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     run.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     run.add_argument("--experiment", default=None, help="experiment name, or 'all' (with --table)")
     run.add_argument("--controller", default=None)
@@ -59,7 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.set_defaults(func=cmd_run)
 
     params = sub.add_parser("params", help="list every declared parameter of a run")
-    params.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    params.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     params.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     params.add_argument("--controller", default=None)
     params.add_argument("--experiment", default=None)
@@ -67,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
     params.set_defaults(func=cmd_params)
 
     bench = sub.add_parser("bench", help="real-time factor of each experiment, a reference and whole processes")
-    bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
+    bench.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
     bench.add_argument("--study", action="store_true",
@@ -80,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_serve_args(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)

@@ -72,6 +72,16 @@ def problems() -> list[str]:
     return list(_problems)
 
 
+def problem_of(name: str) -> str:
+    """The reported problem of plug-in `name` (or that there is none)."""
+    return next((p for p in _problems if p.startswith(f"plug-in {name!r} ")), "no problem reported")
+
+
+def declared_kit_names() -> list[str]:
+    """Robot names the installed kit plug-ins declare, read from their metadata (nothing imported)."""
+    return sorted({entry.name for entry in _entries(KIT_GROUP)})
+
+
 def _label(entry: metadata.EntryPoint) -> str:
     dist = getattr(entry, "dist", None)
     origin = f" from {dist.name}" if dist is not None else ""

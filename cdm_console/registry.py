@@ -20,7 +20,8 @@ from cdm_console.plugins import ControllerPlugin
 from cdm_console.resources import ROBOTS_DIR
 from cdm_console.sim.simulation import Simulation
 
-__all__ = ["ROBOTS_DIR", "RobotKit", "check_plugins", "controller_plugins", "get_kit", "robot_names"]
+__all__ = ["ROBOTS_DIR", "RobotKit", "check_plugins", "controller_plugins", "get_kit", "robot_choices",
+           "robot_names"]
 
 
 class RobotKit(Protocol):
@@ -79,14 +80,26 @@ def _plugin_controllers() -> dict[str, dict[str, ControllerPlugin]]:
 
 
 def robot_names() -> list[str]:
-    """Names of every robot: the shipped ones, then the plug-ins'."""
+    """Names of every robot: the shipped ones, then the plug-ins' that load and pass their checks."""
     return [*sorted(KITS), *sorted(_plugin_kits())]
+
+
+def robot_choices() -> list[str]:
+    """The shipped robots, then every plug-in robot's declared name, without importing any plug-in.
+
+    For command-line choices, so that `--help` stays cheap; a plug-in that turns out broken is
+    refused by `get_kit` in one line.
+    """
+    return [*sorted(KITS), *(name for name in plugins.declared_kit_names() if name not in KITS)]
 
 
 def get_kit(name: str) -> RobotKit:
     """The kit for robot `name`, or a ValueError listing the known robots."""
-    if name in _plugin_kits():
-        return _plugin_kits()[name]
+    if name not in KITS and name in plugins.declared_kit_names():
+        found = _plugin_kits().get(name)
+        if found is None:
+            raise ValueError(f"robot {name!r} is a broken plug-in: {plugins.problem_of(name)}")
+        return found
     try:
         entry = KITS[name]
     except KeyError:

@@ -79,6 +79,22 @@ def test_each_broken_plugin_is_one_line_and_the_run_goes_on(plugin_env: dict[str
     assert len(done.stderr.strip().splitlines()) == len(EXPECTED)
 
 
+def test_a_broken_robot_asked_for_by_name_is_refused_in_one_line(plugin_env: dict[str, str]) -> None:
+    done = subprocess.run([sys.executable, "-m", "cdm_console.cli", "run", "--robot", "ghost_robot"],
+                          capture_output=True, text=True, env=plugin_env, timeout=120)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.splitlines()[-1].startswith("cdm-console: error: robot 'ghost_robot' is a broken plug-in: "
+                                                   "plug-in 'ghost_robot'")
+
+
+def test_help_imports_no_plugin(plugin_env: dict[str, str]) -> None:
+    """Command-line choices come from the plug-ins' metadata: `--help` runs no plug-in code."""
+    script = ("import sys; from cdm_console.cli import build_parser; build_parser(); "
+              "print('broken_cdm_plugin' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=plugin_env, timeout=120)
+    assert done.stdout.strip() == "False", done.stderr
+
+
 def test_the_console_starts_with_every_shipped_robot_and_controller(plugin_env: dict[str, str]) -> None:
     script = textwrap.dedent("""
         import json

@@ -12,13 +12,13 @@ from typing import Any
 
 from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
 from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
-from cdm_console.registry import ROBOTS_DIR, get_kit, robot_names
+from cdm_console.registry import ROBOTS_DIR, get_kit, robot_choices, robot_names
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add `claims` to the `cdm-console` argument parser."""
     parser = subparsers.add_parser("claims", help="check the papers' claims (the ledger in each robot file)")
-    parser.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) (default: all)")
+    parser.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) (default: all)")
     parser.add_argument("--json", action="store_true", help="print one JSON list of results")
     parser.add_argument("--workers", type=int, default=2, help="parallel processes (default 2)")
     parser.set_defaults(func=cmd_claims)

@@ -14,7 +14,7 @@ from typing import Any
 import yaml
 
 from cdm_console.params import parse_assignments
-from cdm_console.registry import robot_names
+from cdm_console.registry import robot_choices
 from cdm_console.studies import store
 from cdm_console.studies.spec import (
     Axis,
@@ -76,7 +76,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _add_base_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--name", required=True)
-    parser.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     parser.add_argument("--experiment")
     parser.add_argument("--controller")
     parser.add_argument("--calibration", default="none")
