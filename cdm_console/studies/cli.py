@@ -72,6 +72,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     report.add_argument("name")
     report.add_argument("--out", type=Path, help="HTML file (default: the study folder's report.html)")
     report.set_defaults(func=cmd_report)
+    plot = commands.add_parser("plot", help="a study's main figure as PNG; several Monte-Carlo studies overlaid")
+    plot.add_argument("names", nargs="+", metavar="NAME")
+    plot.add_argument("--out", type=Path, required=True, help="PNG file")
+    plot.add_argument("--metric", action="append", default=[], help="with several studies: metric(s) to overlay")
+    plot.set_defaults(func=cmd_plot)
 
 
 def _add_base_args(parser: argparse.ArgumentParser) -> None:
@@ -191,4 +196,25 @@ def cmd_report(args: argparse.Namespace) -> int:
     from cdm_console.studies.report import write_report
 
     print(f"wrote {write_report(args.name, args.out)}")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    """Write one PNG: a study's first report figure, or several Monte-Carlo studies' histograms overlaid."""
+    from cdm_console.studies.plots import overlaid_histograms
+    from cdm_console.studies.report import figures, paper_values
+
+    studies = [(store.load_spec(n), store.load_rows(n)) for n in args.names]
+    if len(studies) == 1:
+        spec, rows = studies[0]
+        fig = figures(spec, rows, summarise(spec, rows).objective)[0]
+    else:
+        if any(spec.kind != "mc" for spec, _ in studies) or not args.metric:
+            raise StudyError("plot: several studies are overlaid only as Monte-Carlo histograms of --metric NAME")
+        fig = overlaid_histograms(studies, args.metric, [paper_values(spec) for spec, _ in studies])
+    try:
+        fig.savefig(args.out, dpi=100)
+    except OSError as exc:
+        raise StudyError(f"--out {args.out}: cannot write ({exc.strerror or exc})") from None
+    print(f"wrote {args.out}")
     return 0

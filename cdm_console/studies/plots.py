@@ -93,8 +93,7 @@ def histograms(spec: StudySpec, rows: list[dict[str, Any]], metrics: list[str], 
     fig = Figure(figsize=(4.2 * len(metrics), 3.8), layout="constrained")
     axes = fig.subplots(1, len(metrics), squeeze=False)
     for ax, metric in zip(axes[0], metrics, strict=True):
-        values = [r[f"metric.{metric}"] for r in rows if r["status"] == "ok" and r["run"] > 0
-                  and isinstance(r.get(f"metric.{metric}"), (int, float)) and math.isfinite(r[f"metric.{metric}"])]
+        values = _finite(rows, metric)
         ax.hist(values, bins=min(20, max(5, len(values) // 3)), color="#1f77b4", alpha=0.8)
         if metric in nominal:
             ax.axvline(nominal[metric], color="#d62728", lw=2, label=f"nominal run {nominal[metric]:.3g}")
@@ -105,6 +104,43 @@ def histograms(spec: StudySpec, rows: list[dict[str, Any]], metrics: list[str], 
         ax.legend(fontsize=8)
     fig.suptitle(f"{spec.name}: {sum(r['run'] > 0 for r in rows)} draws of {spec.robot} / {spec.experiment} / "
                  f"{spec.controller}")
+    return fig
+
+
+def _finite(rows: list[dict[str, Any]], metric: str) -> list[float]:
+    """The metric of every finished Monte-Carlo draw (run 0, the nominal run, left out)."""
+    key = f"metric.{metric}"
+    return [float(r[key]) for r in rows if r["status"] == "ok" and r["run"] > 0 and isinstance(r.get(key), (int, float))
+            and not isinstance(r[key], bool) and math.isfinite(r[key])]
+
+
+def overlaid_histograms(studies: list[tuple[StudySpec, list[dict[str, Any]]]], metrics: list[str],
+                        papers: list[dict[str, float]]) -> Figure:
+    """Several Monte-Carlo studies (e.g. one per controller): each metric's draws overlaid, the nominal runs
+    (dashed) and the paper's values (`papers[i]` for study i; dotted) marked."""
+    fig = Figure(figsize=(5.0 * len(metrics), 3.8), layout="constrained")
+    axes = fig.subplots(1, len(metrics), squeeze=False)
+    for ax, metric in zip(axes[0], metrics, strict=True):
+        everything = [v for _, rows in studies for v in _finite(rows, metric)]
+        use_log = bool(everything) and min(everything) > 0 and max(everything) / min(everything) > 20
+        edges = (np.geomspace(min(everything), max(everything), 30) if use_log
+                 else np.linspace(min(everything, default=0), max(everything, default=1), 30))
+        colours = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")
+        for colour, (spec, rows), paper in zip(colours, studies, papers, strict=False):
+            ax.hist(_finite(rows, metric), bins=edges, alpha=0.6, color=colour,
+                    label=f"{spec.controller} ({spec.name})")
+            nominal = next((r.get(f"metric.{metric}") for r in rows if r["run"] == 0 and r["status"] == "ok"), None)
+            if isinstance(nominal, (int, float)):
+                ax.axvline(nominal, color=colour, lw=2, ls="--")
+            if metric in paper:
+                ax.axvline(paper[metric], color=colour, lw=2, ls=":")
+        if use_log:
+            ax.set_xscale("log")
+        ax.set_xlabel(f"{metric} (dashed: nominal run; dotted: paper)")
+        ax.set_ylabel("draws")
+        ax.legend(fontsize=8)
+    spec = studies[0][0]
+    fig.suptitle(f"{spec.robot} / {spec.experiment}: {sum(len(_finite(r, metrics[0])) for _, r in studies)} draws")
     return fig
 
 
