@@ -165,7 +165,8 @@ class ConsoleApp:
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.sharing.detail(self.sessions.actions, lambda _: f"session {self.sessions.choice.value}")
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
-        self.studies = StudiesTab(gui, studies_tab, self.runtime, self.refuse, self.report)
+        self.studies = StudiesTab(gui, studies_tab, self.runtime, self.refuse, self.report, sharing=self.sharing)
+        self.sharing.detail(self.studies.stored_actions, lambda _: f"study {self.studies.stored.value}")
         with status_tab:
             self.status = StatusPanel(gui)
         self.sharing_panel = SharingPanel(self.sharing, gui, status_tab)

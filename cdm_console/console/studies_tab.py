@@ -22,6 +22,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from cdm_console.console.runtime import Runtime
+from cdm_console.console.sharing import Sharing
 from cdm_console.params import ParamError
 from cdm_console.studies import store
 from cdm_console.studies.grid import GridView, grid_view
@@ -65,8 +66,9 @@ class StudiesTab:
     """Launch, follow, stop and reopen studies of the live run."""
 
     def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, runtime: Runtime, refuse: Refuse,
-                 report: Report, *, root: str | Path | None = None) -> None:
+                 report: Report, *, root: str | Path | None = None, sharing: Sharing | None = None) -> None:
         self._gui, self._runtime, self._refuse, self._report, self._root = gui, runtime, refuse, report, root
+        self._sharing = sharing
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -199,7 +201,8 @@ class StudiesTab:
                     label = x.name if y is None else f"{spec.axes[1].name} = {y:g}"
                     group = self._gui.add_button_group(label, tuple(f"{v:g}" for v in x.values))
                     group.on_click(lambda event, y=y: self._guarded(
-                        lambda value, client: self.load_cell(float(value), y), event.target.value, event.client))
+                        lambda value, client: self.load_cell(float(value), y, client), event.target.value,
+                        event.client))
                     self._cells.append(group)
         self._redraw(force=True)
 
@@ -229,15 +232,16 @@ class StudiesTab:
             return int(np.prod([len(a.values) for a in spec.axes]))
         return spec.draws + 1 if spec.kind == "mc" else (spec.tuning.budget if spec.tuning else 0)
 
-    def load_cell(self, x: float, y: Any) -> None:
-        """Put a cell's parameter values into the live run."""
+    def load_cell(self, x: float, y: Any, client: viser.ClientHandle | None = None) -> None:
+        """Put a cell's parameter values into the live run (as changes asked for by `client`'s operator)."""
         spec = self.spec
         assert spec is not None and spec.kind == "grid"
         values = {spec.axes[0].name: x, **({} if y is None else {spec.axes[1].name: y})}
         if spec.robot != (self._runtime.spec.robot if self._runtime.spec else None):
             raise StudyError(f"this study is of {spec.robot}; switch the live run to it first")
+        actor = None if self._sharing is None else self._sharing.actor_of(client)
         for name, value in values.items():
-            self._runtime.set_param(name, value)
+            self._runtime.set_param(name, value, by=None if actor is None else actor.as_dict())
         self._report("Loaded into the live run: " + ", ".join(f"{k} = {v:g}" for k, v in values.items()))
 
     # ----------------------------------------------------------------- stored studies

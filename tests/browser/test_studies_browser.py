@@ -45,7 +45,6 @@ def fill(page, label: str, text: str) -> None:
 def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, browser: Browser) -> None:
     app = studies_console
     tab = app.studies
-    app.runtime.loop_at_end = True  # keep the live run ticking, so a loaded value is applied at once
     page = open_console(browser, app, VIEWPORT)
     open_tab(page, "Studies")
     choose(page, "Parameter 1", "tau_m")
@@ -69,7 +68,10 @@ def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, 
     assert [a.name for a in spec.axes] == ["tau_m", "kbar"] and spec.experiment == "exp2"
     assert len(store.load_rows(tab.spec.name)) == 6
 
-    # click the cell tau_m = 5, kbar = 60: the live run takes both values
+    # click the cell tau_m = 5, kbar = 60: the live run (running again, looping) takes both values
+    app.runtime.loop_at_end = True
+    app.runtime.reset()
+    app.runtime.resume()
     group = page.locator("label").filter(has_text=re.compile(r"^kbar = 60$")).first.locator("xpath=../../..")
     group.get_by_role("button", name="5", exact=True).click()
     expect(page.get_by_text("Loaded into the live run: tau_m = 5, kbar = 60")).to_be_visible(timeout=30_000)
