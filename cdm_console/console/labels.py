@@ -109,6 +109,7 @@ LABELS: dict[str, str] = {
     "cable_draw": "Draw the true cables within Table 1",
     "cable_seed": "Seed of the cable draw",
     "drag_stiffness": "Drag spring stiffness",
+    "sensing": "Sensing (continuous or sampled)",
 }
 
 SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
