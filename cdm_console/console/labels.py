@@ -110,6 +110,8 @@ LABELS: dict[str, str] = {
     "cable_seed": "Seed of the cable draw",
     "drag_stiffness": "Drag spring stiffness",
     "sensing": "Sensing (continuous or sampled)",
+    "kp1": "K_p1 — gain of joint 1",
+    "kp2": "K_p2 — gain of joint 2",
 }
 
 SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")

@@ -12,6 +12,7 @@ A refused value (out of range) is reported through `on_refused` and the widget s
 from __future__ import annotations
 
 import math
+import re
 import threading
 import time
 from collections.abc import Callable, Iterable, Mapping
@@ -44,7 +45,7 @@ def is_logarithmic(param: Param) -> bool:
 
 def param_label(param: Param) -> str:
     """Widget label: the human name (symbol and words) with its unit; a log slider says so."""
-    name = label_of(param.name) or param.name
+    name = label_of(param.name) or _from_description(param)
     unit = param.unit if param.unit not in ("", "-") else ""
     if is_logarithmic(param):
         return f"{name} [log₁₀ {unit}]".replace(" ]", "]")
@@ -57,6 +58,12 @@ def param_hint(param: Param) -> str:
     decades = " The slider moves in decades: 3 means 10³." if is_logarithmic(param) else ""
     return (f"{param.description} — allowed {param.range_text()}; {when}.{decades} "
             f"Code name {param.name} (CLI: --set {param.name}=…).")
+
+
+def _from_description(param: Param) -> str:
+    """A label for a parameter the console's table does not name (a plug-in's): its description's first clause."""
+    words = re.split(r"[;(—]| - ", param.description, maxsplit=1)[0].strip().rstrip(".,:")
+    return words[:1].upper() + words[1:] if words and words != param.name else f"{param.name} (no description)"
 
 
 def to_widget(param: Param, value: Any) -> Any:

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
+import cdm_console
 from cdm_console.console.labels import label_of
 from cdm_console.console.param_widgets import from_widget, is_logarithmic, param_hint, param_label, to_widget
 from cdm_console.console.settings import CONSOLE_PARAMS
@@ -12,7 +15,7 @@ from cdm_console.registry import get_kit, robot_names
 
 
 def every_declared_param() -> dict[str, Param]:
-    """Each parameter of every robot's every experiment × controller, and the console's own."""
+    """Each parameter of every robot's (plug-ins included) every experiment × controller, and the console's own."""
     found = {p.name: p for p in CONSOLE_PARAMS}
     for robot in robot_names():
         kit = get_kit(robot)
@@ -26,9 +29,16 @@ def every_declared_param() -> dict[str, Param]:
     return found
 
 
+def declared_in_this_package(name: str) -> bool:
+    """Whether the parameter is declared by cdm_console itself (a plug-in's is labelled from its description)."""
+    package = Path(cdm_console.__file__).parent
+    return any(f'"{name}"' in path.read_text(encoding="utf-8") for path in package.rglob("*.py")) or any(
+        f"{name}:" in path.read_text(encoding="utf-8") for path in (package.parent / "robots").rglob("*.yaml"))
+
+
 def test_no_label_is_a_raw_code_name() -> None:
     params = every_declared_param()
-    missing = sorted(name for name in params if label_of(name) is None)
+    missing = sorted(name for name in params if label_of(name) is None and declared_in_this_package(name))
     assert not missing, f"no human label for {missing}"
     for name, p in params.items():
         label = param_label(p)
