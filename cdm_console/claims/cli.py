@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -40,7 +41,19 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
         return ()
     claims = load_claims(path)
     check_against(claims, kit, str(path))
-    return claims
+    return tuple(with_paper_number(claim, kit, str(path)) for claim in claims)
+
+
+def with_paper_number(claim: Claim, kit: Any, where: str) -> Claim:
+    """A claim with a `value` and no `paper` takes the paper's number from the experiment's table (one home)."""
+    if claim.paper is not None or claim.value is None:
+        return claim
+    ref = claim.value.refs[0]
+    number = kit.paper_values(ref.run.experiment, ref.run.controller, ref.run.overrides).get(ref.metric)
+    if number is None and "paper" in claim.check.code.co_names:
+        raise ClaimsError(f"{where}: claim {claim.id}: check uses 'paper' but neither the claim nor "
+                          f"experiments.{ref.run.experiment}.paper gives {ref.metric} for {ref.run.label()}")
+    return replace(claim, paper=number)
 
 
 def check_robot(robot: str, *, workers: int = 2, progress: Any = print_progress) -> list[ClaimResult]:

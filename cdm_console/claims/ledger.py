@@ -7,7 +7,8 @@ Each claim is a mapping::
       where: "Sec. IV, Experiment 1, Table I"                     # where the paper makes it
       check: "exp1[load_kg=0.7].proposed.mae_deg < exp1[load_kg=0.7].pid.mae_deg"
       value: "exp1[load_kg=0.7].proposed.mae_deg"   # optional: the sim's number shown for the claim
-      paper: 0.012                                  # optional: the paper's number beside it
+      paper: 0.012                                  # optional: the paper's number beside it (default:
+                                                    # the experiment's `paper` table for the value's run)
       why: "..."                                    # required where the claim is known to fail
 
 `check` is an expression over run metrics (see `cdm_console.claims.expression`); where the claim
@@ -100,7 +101,7 @@ def _claim(entry: Any, path: Path, where: str) -> Claim:
     paper = entry.get("paper")
     if paper is not None and (isinstance(paper, bool) or not isinstance(paper, (int, float, str))):
         raise ClaimsError(f"{path}: {where}.paper: expected the paper's number (or words), got {paper!r}")
-    names = (("value",) if "value" in entry else ()) + (("paper",) if isinstance(paper, (int, float)) else ())
+    names = ("value", "paper") if "value" in entry else (("paper",) if isinstance(paper, (int, float)) else ())
     try:
         check = parse_check(entry["check"], names)
         value = parse_check(entry["value"]) if "value" in entry else None

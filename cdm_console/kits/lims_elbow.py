@@ -36,9 +36,11 @@ class LimsKit:
     default_controller = "proposed"
     default_experiment = "exp1"
     #: Metrics of `cdm-console run --experiment all --table` (the paper's, plus bound and slack summaries).
+    #: Table III is shown both over the whole run and over the steady window (`mae_window_s`, 1.8-6 s).
     table_metrics = ("mae_deg", "mae_deg_window", "max_abs_err_deg", "tau_hat_min_nm", "tau_hat_max_nm",
-                     "tau_exceed_s", "tau_exceed_max_nm", "min_tension_n", "below_f0_s", "stick_peak_force_n",
-                     "stick_broken")
+                     "tau_hat_min_nm_window", "tau_hat_max_nm_window", "tau_exceed_s", "tau_exceed_max_nm",
+                     "sigma_saturated_s", "min_tension_n", "min_tension_n_window", "below_f0_s", "q_tilde_max_deg",
+                     "stick_peak_force_n", "stick_broken")
 
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOTS_DIR / "lims_elbow" / "robot.yaml"

@@ -87,8 +87,11 @@ experiments:
     paper:
       mae_deg: {proposed: [0.055, 0.110, 0.270], pid: [0.185, 0.221, 0.234], kinematics: [0.168, 0.230, 0.300]}
       mae_deg_window: {proposed: [null, null, 0.112], pid: [null, null, 0.194], kinematics: [null, null, 0.273]}
-      tau_hat_min_nm: {proposed: [-3.42, -3.49, -3.57], pid: [-3.40, -3.93, -4.65], kinematics: [-3.44, -3.99, -4.58]}
-      tau_hat_max_nm: {proposed: [-2.47, -2.08, -0.18], pid: [-2.52, -2.09, -0.93], kinematics: [-2.31, -1.84, -0.75]}
+      tau_hat_min_nm: &table3_min {proposed: [-3.42, -3.49, -3.57], pid: [-3.40, -3.93, -4.65], kinematics: [-3.44, -3.99, -4.58]}
+      tau_hat_max_nm: &table3_max {proposed: [-2.47, -2.08, -0.18], pid: [-2.52, -2.09, -0.93], kinematics: [-2.31, -1.84, -0.75]}
+      # Table III read over the steady window the figures show (mae_window_s), beside the whole run:
+      tau_hat_min_nm_window: *table3_min
+      tau_hat_max_nm_window: *table3_max
   exp3:
     title: "Exp 3: 2-degree steps, 0.7 kg"
     source: "Sec. IV Experiment 3 (step timing not given: 1 s per step, three up then three down)"
@@ -121,7 +124,8 @@ experiments:
 # `paper` are the sim's and the paper's number shown side by side. A claim that fails carries
 # `why`, the physical reason found by investigation; no parameter is tuned to make a claim hold.
 # Table cells are read as "the controller achieves this or better" (check value <= paper): the
-# simulated rig, with its non-idealities off, should do no worse than the real one.
+# simulated rig, with its non-idealities off, should do no worse than the real one. A claim with a
+# `value` and no `paper` takes the paper's number from its experiment's `paper` table above.
 claims:
   - id: exp1.order.0kg
     claim: "MAE: proposed < PID < kinematics, no load"
@@ -139,15 +143,15 @@ claims:
     claim: "sigma(tau_R) never saturates at tau_m = 13.8 N·m"
     where: "Sec. IV Exp 1"
     check: "exp1[load_kg=0].proposed.sigma_saturated_s + exp1[load_kg=0.7].proposed.sigma_saturated_s + exp1[load_kg=1.5].proposed.sigma_saturated_s == 0"
-  - {id: table1.proposed.0kg, claim: "Table I: proposed MAE, no load", where: "Table I", value: "exp1[load_kg=0].proposed.mae_deg", paper: 0.010, check: "value <= paper"}
-  - {id: table1.proposed.0.7kg, claim: "Table I: proposed MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].proposed.mae_deg", paper: 0.012, check: "value <= paper"}
-  - {id: table1.proposed.1.5kg, claim: "Table I: proposed MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].proposed.mae_deg", paper: 0.015, check: "value <= paper"}
-  - {id: table1.pid.0kg, claim: "Table I: PID MAE, no load", where: "Table I", value: "exp1[load_kg=0].pid.mae_deg", paper: 0.033, check: "value <= paper"}
-  - {id: table1.pid.0.7kg, claim: "Table I: PID MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].pid.mae_deg", paper: 0.038, check: "value <= paper"}
-  - {id: table1.pid.1.5kg, claim: "Table I: PID MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].pid.mae_deg", paper: 0.047, check: "value <= paper"}
-  - {id: table1.kinematics.0kg, claim: "Table I: kinematics MAE, no load", where: "Table I", value: "exp1[load_kg=0].kinematics.mae_deg", paper: 0.094, check: "value <= paper"}
-  - {id: table1.kinematics.0.7kg, claim: "Table I: kinematics MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].kinematics.mae_deg", paper: 0.120, check: "value <= paper"}
-  - {id: table1.kinematics.1.5kg, claim: "Table I: kinematics MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].kinematics.mae_deg", paper: 0.238, check: "value <= paper"}
+  - {id: table1.proposed.0kg, claim: "Table I: proposed MAE, no load", where: "Table I", value: "exp1[load_kg=0].proposed.mae_deg", check: "value <= paper"}
+  - {id: table1.proposed.0.7kg, claim: "Table I: proposed MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].proposed.mae_deg", check: "value <= paper"}
+  - {id: table1.proposed.1.5kg, claim: "Table I: proposed MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].proposed.mae_deg", check: "value <= paper"}
+  - {id: table1.pid.0kg, claim: "Table I: PID MAE, no load", where: "Table I", value: "exp1[load_kg=0].pid.mae_deg", check: "value <= paper"}
+  - {id: table1.pid.0.7kg, claim: "Table I: PID MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].pid.mae_deg", check: "value <= paper"}
+  - {id: table1.pid.1.5kg, claim: "Table I: PID MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].pid.mae_deg", check: "value <= paper"}
+  - {id: table1.kinematics.0kg, claim: "Table I: kinematics MAE, no load", where: "Table I", value: "exp1[load_kg=0].kinematics.mae_deg", check: "value <= paper"}
+  - {id: table1.kinematics.0.7kg, claim: "Table I: kinematics MAE, 0.7 kg", where: "Table I", value: "exp1[load_kg=0.7].kinematics.mae_deg", check: "value <= paper"}
+  - {id: table1.kinematics.1.5kg, claim: "Table I: kinematics MAE, 1.5 kg", where: "Table I", value: "exp1[load_kg=1.5].kinematics.mae_deg", check: "value <= paper"}
   - id: exp2.order.2pi
     claim: "MAE: proposed lowest at omega = 2 pi/s"
     where: "Sec. IV Exp 2, Table II"
@@ -165,33 +169,31 @@ claims:
     claim: "from 1.8 s to 6 s at omega = 4 pi/s the proposed MAE is lower than PID's"
     where: "Sec. IV Exp 2, Table II (last column)"
     check: "exp2[omega=12.566370614359172].proposed.mae_deg_window < exp2[omega=12.566370614359172].pid.mae_deg_window"
-  - {id: table2.proposed.2pi, claim: "Table II: proposed MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].proposed.mae_deg", paper: 0.055, check: "value <= paper"}
-  - {id: table2.proposed.3pi, claim: "Table II: proposed MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].proposed.mae_deg", paper: 0.110, check: "value <= paper"}
-  - {id: table2.proposed.4pi, claim: "Table II: proposed MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg", paper: 0.270, check: "value <= paper"}
-  - {id: table2.proposed.4pi.window, claim: "Table II: proposed MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg_window", paper: 0.112, check: "value <= paper"}
-  - {id: table2.pid.2pi, claim: "Table II: PID MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].pid.mae_deg", paper: 0.185, check: "value <= paper"}
-  - {id: table2.pid.3pi, claim: "Table II: PID MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].pid.mae_deg", paper: 0.221, check: "value <= paper"}
-  - {id: table2.pid.4pi, claim: "Table II: PID MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg", paper: 0.234, check: "value <= paper"}
-  - {id: table2.pid.4pi.window, claim: "Table II: PID MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg_window", paper: 0.194, check: "value <= paper"}
-  - {id: table2.kinematics.2pi, claim: "Table II: kinematics MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].kinematics.mae_deg", paper: 0.168, check: "value <= paper",
+  - {id: table2.proposed.2pi, claim: "Table II: proposed MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].proposed.mae_deg", check: "value <= paper"}
+  - {id: table2.proposed.3pi, claim: "Table II: proposed MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].proposed.mae_deg", check: "value <= paper"}
+  - {id: table2.proposed.4pi, claim: "Table II: proposed MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg", check: "value <= paper"}
+  - {id: table2.proposed.4pi.window, claim: "Table II: proposed MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].proposed.mae_deg_window", check: "value <= paper"}
+  - {id: table2.pid.2pi, claim: "Table II: PID MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].pid.mae_deg", check: "value <= paper"}
+  - {id: table2.pid.3pi, claim: "Table II: PID MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].pid.mae_deg", check: "value <= paper"}
+  - {id: table2.pid.4pi, claim: "Table II: PID MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg", check: "value <= paper"}
+  - {id: table2.pid.4pi.window, claim: "Table II: PID MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].pid.mae_deg_window", check: "value <= paper"}
+  - {id: table2.kinematics.2pi, claim: "Table II: kinematics MAE, 2 pi/s", where: "Table II", value: "exp2[omega=6.283185307179586].kinematics.mae_deg", check: "value <= paper",
      why: "The kinematics controller has no joint feedback: its error is the cable stretch under the load torque (about tau/(2 k (dl/dtheta)^2)) plus the f_kin error. With k = 30 N/mm exactly (the paper: 'around 30') the sim's error at 2 pi/s is 7 % above the rig's (0.180 against 0.168 deg) while it is below at 3 pi and 4 pi/s; a few per cent stiffer true cables would match, within the paper's 'around'. Not tuned."}
-  - {id: table2.kinematics.3pi, claim: "Table II: kinematics MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].kinematics.mae_deg", paper: 0.230, check: "value <= paper"}
-  - {id: table2.kinematics.4pi, claim: "Table II: kinematics MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg", paper: 0.300, check: "value <= paper"}
-  - {id: table2.kinematics.4pi.window, claim: "Table II: kinematics MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg_window", paper: 0.273, check: "value <= paper"}
+  - {id: table2.kinematics.3pi, claim: "Table II: kinematics MAE, 3 pi/s", where: "Table II", value: "exp2[omega=9.42477796076938].kinematics.mae_deg", check: "value <= paper"}
+  - {id: table2.kinematics.4pi, claim: "Table II: kinematics MAE, 4 pi/s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg", check: "value <= paper"}
+  - {id: table2.kinematics.4pi.window, claim: "Table II: kinematics MAE, 4 pi/s, 1.8-6 s", where: "Table II", value: "exp2[omega=12.566370614359172].kinematics.mae_deg_window", check: "value <= paper"}
   - id: exp2.tau_floor.whole_run
     why: "The whole run starts from rest while theta_d'(0) = -(pi/36) omega != 0, so every controller first accelerates the link hard: tau_hat reaches -5.5 / -6.5 / -6.9 N·m in the first 0.2 s. Table III's ranges match the steady motion the figures show; over the window 1.8-6 s see exp2.tau_floor.window."
     claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (whole run)"
     where: "Sec. IV Exp 2, Table III"
     value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm"
-    paper: -3.57
-    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm, exp2[omega=12.566370614359172].proposed.tau_hat_min_nm) >= -3.57"
+    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm, value) >= paper"
   - id: exp2.tau_floor.window
     why: "Over the steady window 1.8-6 s the sim's ranges are [-3.41, -2.87] / [-3.75, -2.53] / [-4.23, -2.04] N·m (paper [-3.42, -2.47] / [-3.49, -2.08] / [-3.57, -0.18]); at 2 pi/s the minimum matches to 0.01 N·m. Tracking within 0.04 deg, any controller must supply tau = J theta_d'' + g(theta_d): the link plus 0.7 kg at 244 mm has J = 0.061 kg·m² and theta_d'' reaches (pi/36) omega^2 = 13.8 rad/s² at 4 pi/s, so tau swings 0.84 N·m around g = -2.9 to -3.1 N·m and must reach about -4.2 N·m; PID reaches the same (-4.26). tau_hat >= -3.57 N·m at 3 and 4 pi/s is not consistent with tracking theta_d on the Appendix's link and load; the paper's proposed controller tracked less well there (MAE 0.27 deg)."
     claim: "tau_hat of the proposed controller never below -3.57 N·m in all three tests (1.8-6 s, the steady motion)"
     where: "Sec. IV Exp 2, Table III"
     value: "exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window"
-    paper: -3.57
-    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm_window, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm_window, exp2[omega=12.566370614359172].proposed.tau_hat_min_nm_window) >= -3.57"
+    check: "min(exp2[omega=6.283185307179586].proposed.tau_hat_min_nm_window, exp2[omega=9.42477796076938].proposed.tau_hat_min_nm_window, value) >= paper"
   - id: exp2.tau_others_lower.3pi
     claim: "PID's and kinematics' tau_hat reach more negative values than the proposed one at 3 pi/s"
     where: "Sec. IV Exp 2, Table III"
@@ -231,14 +233,12 @@ claims:
     claim: "minimum cable tension 11.08 N with the proposed controller (above F_0)"
     where: "Sec. IV Exp 3"
     value: "exp3.proposed.min_tension_n"
-    paper: 11.08
     check: "value >= 10"
   - id: exp3.min_tension.pid
     why: "PID's 2-deg steps realise up to |tau_hat| = 11.4 N·m (its torque is not bounded), so a cable slackens (0 N) as for the proposed controller; the paper's 9.08 N again implies a drive that does not pass the step's torque pulse (see exp3.min_tension.proposed). With both at 0 N the sim cannot order them."
     claim: "minimum cable tension 9.08 N with PID (below F_0 = 10 N)"
     where: "Sec. IV Exp 3"
     value: "exp3.pid.min_tension_n"
-    paper: 9.08
     check: "value < 10 and exp3.pid.min_tension_n < exp3.proposed.min_tension_n"
   - id: exp4.moves_away
     claim: "dragged, the joint moves away from theta_d = 0 in both directions (sigma saturated)"
