@@ -15,7 +15,7 @@ from typing import Any
 from cdm_console.claims import readme
 from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
 from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
-from cdm_console.registry import get_kit, robot_choices, robot_names
+from cdm_console.registry import KITS, get_kit, robot_choices, robot_names
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -25,8 +25,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON list of results")
     parser.add_argument("--workers", type=int, default=2, help="parallel processes (default 2)")
     parser.add_argument("--write-readme", type=Path, metavar="README",
-                        help="also rewrite the claims section of this README (all robots)")
+                        help="also rewrite the claims section of this README (the robots that ship with it)")
     parser.set_defaults(func=cmd_claims)
+
+
+def shipped_robots() -> list[str]:
+    """The robots of this repository (the README's); plug-in robots document their claims themselves."""
+    return sorted(KITS)
 
 
 def robot_claims(robot: str) -> tuple[Claim, ...]:
@@ -69,8 +74,10 @@ def cmd_claims(args: argparse.Namespace) -> int:
         raise ClaimsError(f"--workers: expected at least 1, got {args.workers}")
     output = []
     robots = args.robot or robot_names()
-    if args.write_readme and args.robot:
-        raise ClaimsError("--write-readme: the README lists every robot's claims; leave out --robot")
+    if args.write_readme:
+        if args.robot:
+            raise ClaimsError("--write-readme: the README lists every shipped robot's claims; leave out --robot")
+        robots = shipped_robots()
     everything = {}
     for robot in robots:
         results = everything[robot] = check_robot(robot, workers=args.workers)
