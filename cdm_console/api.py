@@ -20,7 +20,8 @@ A robot kit (`cdm_console.kits` entry point) implements `RobotKit` plus `urdf_pa
 drawn by the console) and builds `Simulation`s: `snapshot()` returns a `Snapshot` (joint angles
 by URDF joint name, `CableView`s, named scalar signals) and `plot_specs()` the `PlotSpec`s of the
 live plots; `ParamChanges` gives a kit the same live-change behaviour as the shipped robots.
-`get_kit`, `robot_names` and `check_plugins` look robots up as the console does (for a plug-in's tests).
+`load_yaml` reads a robot file (a one-line `RobotFileError` naming the file otherwise); `get_kit`,
+`robot_names` and `check_plugins` look robots up as the console does (for a plug-in's tests).
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from cdm_console.control.lims.knowledge import ElbowKnowledge, Kinematics, Measu
 from cdm_console.control.lims.proposed import saturate
 from cdm_console.control.trajectories import Reference
 from cdm_console.model.lims.drive import DriveCommand
-from cdm_console.model.robot_file import RobotFileError
+from cdm_console.model.robot_file import RobotFileError, load_yaml
 from cdm_console.params import Param, ParamError, ParamSet
 from cdm_console.plugins import ControllerPlugin
 from cdm_console.registry import RobotKit, check_plugins, get_kit, robot_names
@@ -77,6 +78,7 @@ __all__ = [
     "Snapshot",
     "check_plugins",
     "get_kit",
+    "load_yaml",
     "robot_names",
     "saturate",
 ]

@@ -7,9 +7,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
-from cdm_console.api import RobotFileError
+from cdm_console.api import RobotFileError, load_yaml
 
 ROBOT_FILE = Path(__file__).resolve().parent / "robot" / "robot.yaml"
 
@@ -68,12 +67,7 @@ class PlanarArmDescription:
 
 def load_description(path: Path = ROBOT_FILE) -> PlanarArmDescription:
     """Read and check robot.yaml; RobotFileError names the file and the field on any problem."""
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise RobotFileError(f"{path}: cannot be read: {exc}") from None
-    if not isinstance(raw, dict):
-        raise RobotFileError(f"{path}: expected a mapping at the top level")
+    raw = load_yaml(path)
     urdf = path.parent / str(raw.get("urdf", ""))
     if not urdf.is_file():
         raise RobotFileError(f"{path}: urdf: file {urdf} not found")
