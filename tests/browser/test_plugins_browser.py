@@ -34,7 +34,8 @@ def _type(page: Page, label: str, value: str) -> None:
     box.press("Enter")
 
 
-def test_the_example_controller_is_chosen_and_its_gain_changed_live(console: ConsoleApp, page: Page) -> None:
+def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: ConsoleApp, page: Page) -> None:
+    """One tab, as an operator would: the plug-in controller on the LIMS elbow, then the plug-in robot."""
     open_tab(page, "Run")
     _label(page, "Controller").wait_for(timeout=60_000)  # a loaded machine may take a while to fill the panel
     choose(page, "Controller", "computed_torque")
@@ -45,14 +46,8 @@ def test_the_example_controller_is_chosen_and_its_gain_changed_live(console: Con
     wait_for(lambda: console.runtime.sim.controller.kp == pytest.approx(3600.0))  # Kp = wn², at the next tick
     t = console.runtime.status().t
     wait_for(lambda: console.runtime.status().t > t + 0.2)  # and the run goes on with it
-    open_tab(page, "Run")
-    choose(page, "Controller", "proposed")  # leave the shared console as the other tests expect it
-    wait_for(lambda: _running(console, "lims_elbow", "proposed"), timeout_s=60)
 
-
-def test_the_example_robot_runs_and_is_tuned_in_the_browser(console: ConsoleApp, page: Page) -> None:
     open_tab(page, "Run")
-    _label(page, "Robot").wait_for(timeout=60_000)
     choose(page, "Robot", "planar_arm")
     wait_for(lambda: _running(console, "planar_arm", "pd_gravity"), timeout_s=60)
     page.locator("label").filter(has_text="Loop at end").click()  # a 4 s run: keep it running while tuning
@@ -67,8 +62,9 @@ def test_the_example_robot_runs_and_is_tuned_in_the_browser(console: ConsoleApp,
         sees(page, group)
     _type(page, "kp1 [N·m/rad]", "80")
     wait_for(lambda: console.runtime.sim.controller.kp[0] == pytest.approx(80.0))
-    open_tab(page, "Run")
+
+    open_tab(page, "Run")  # leave the shared console as the other tests expect it
     page.locator("label").filter(has_text="Loop at end").click()
     wait_for(lambda: not console.runtime.loop_at_end)
     choose(page, "Robot", "lims_elbow")
-    wait_for(lambda: console.runtime.spec is not None and console.runtime.spec.robot == "lims_elbow", timeout_s=60)
+    wait_for(lambda: _running(console, "lims_elbow", "proposed"), timeout_s=60)
