@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from dataclasses import replace
@@ -75,8 +76,20 @@ def test_the_run_starts_at_rest_and_the_reach_is_tracked_without_slack() -> None
     assert metrics["min_tension_n"] > D.slack_warning_n
 
 
-def test_it_is_a_robot_beside_the_shipped_ones() -> None:
+def test_it_is_a_robot_beside_the_shipped_ones(tmp_path) -> None:
+    """Listed, recorded as a session, and its claims checked, like a shipped robot."""
     assert "planar_arm" in robot_names() and not [p for p in check_plugins() if "planar_arm" in p]
+    env = {**os.environ, "CDM_CONSOLE_SESSIONS": str(tmp_path)}
+
+    def cli(*args: str) -> str:
+        return subprocess.run([sys.executable, "-m", "cdm_console.cli", *args], capture_output=True, text=True,
+                              check=True, timeout=120, env=env).stdout
+
+    cli("run", "--robot", "planar_arm", "--set", "move_time_s=0.5", "--save", "reach")
+    shown = cli("sessions", "show", "reach")
+    assert "planar_arm" in shown and "pd_gravity" in shown and "move_time_s" in shown
+    claims = json.loads(cli("claims", "--robot", "planar_arm", "--json", "--workers", "1"))
+    assert {c["id"] for c in claims} == {"reach.no_slack", "reach.settles"} and all(c["holds"] for c in claims)
 
 
 def test_a_bad_robot_file_is_one_line_naming_the_field(tmp_path) -> None:
