@@ -32,6 +32,7 @@ from cdm_console.console.sessions_tab import NONE, SessionsTab
 from cdm_console.console.settings import console_settings
 from cdm_console.console.sharing import Sharing
 from cdm_console.console.sharing_panel import SharingPanel
+from cdm_console.console.studies_tab import StudiesTab
 from cdm_console.registry import RobotKit, get_kit, robot_names
 
 
@@ -90,6 +91,7 @@ class ConsoleApp:
         self._last_status = 0.0
         self.sessions: SessionsTab | None = None
         self.calibrate: CalibrateTab | None = None
+        self.studies: StudiesTab | None = None
 
     # ----------------------------------------------------------------- lifecycle
 
@@ -114,6 +116,8 @@ class ConsoleApp:
             self.sessions.close()
         if self.calibrate is not None:
             self.calibrate.stop()
+        if self.studies is not None:
+            self.studies.close()
         self.runtime.stop()
         if self.server is not None:
             self.server.stop()
@@ -148,6 +152,7 @@ class ConsoleApp:
         presets_tab = tabs.add_tab("Presets", viser.Icon.LIST)
         sessions_tab = tabs.add_tab("Sessions", viser.Icon.DATABASE)
         calibrate_tab = tabs.add_tab("Calibrate", viser.Icon.RULER_MEASURE)
+        studies_tab = tabs.add_tab("Studies", viser.Icon.FLASK)
         status_tab = tabs.add_tab("Status", viser.Icon.HEART_RATE_MONITOR)
         with run_tab:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
@@ -160,6 +165,7 @@ class ConsoleApp:
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.sharing.detail(self.sessions.actions, lambda _: f"session {self.sessions.choice.value}")
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
+        self.studies = StudiesTab(gui, studies_tab, self.runtime, self.refuse, self.report)
         with status_tab:
             self.status = StatusPanel(gui)
         self.sharing_panel = SharingPanel(self.sharing, gui, status_tab, sessions_tab,
@@ -202,6 +208,8 @@ class ConsoleApp:
         self.tune.rebuild()
         self.charts.rebuild(runtime.sim.plot_specs())
         self.presets.rebuild()
+        if self.studies is not None:
+            self.studies.rebuild()
         self.run_panel.refresh_choices(kit)
 
     # ----------------------------------------------------------------- loop

@@ -17,6 +17,7 @@ from cdm_console.control.lims.base import ControlOutput, controller_params
 from cdm_console.control.lims.cable_loop import CABLE_LOOP_PARAMS, KBAR_PARAM, MotorSetpoint
 from cdm_console.control.lims.knowledge import ElbowKnowledge, Measurement
 from cdm_console.control.trajectories import Reference
+from cdm_console.jit import register_jitable
 from cdm_console.params import Param, ParamSet
 
 JOINT_LOOP_PARAMS: tuple[Param, ...] = (
@@ -34,6 +35,7 @@ JOINT_LOOP_PARAMS: tuple[Param, ...] = (
 PARAMS = controller_params(JOINT_LOOP_PARAMS, CABLE_LOOP_PARAMS)
 
 
+@register_jitable
 def saturate(value: float, bound: float) -> float:
     """sigma of eq. (7)."""
     return bound if value > bound else (-bound if value < -bound else value)
