@@ -120,7 +120,8 @@ class SharingPanel:
             handle.remove()
         tab.role, tab.handles, tab.take, tab.links, tab.sessions = role, [], None, None, None
         gui = tab.client.gui
-        tab.handles.append(gui.add_markdown(ROLE_TEXT.get(role or "", "**Not connected**")))
+        banner = gui.add_markdown("")  # its text is set last: once a tab shows its role, the rest is there
+        tab.handles.append(banner)
         keep = None
         if role == WAITING:
             take = gui.add_button("Take control", icon=viser.Icon.HAND_GRAB)
@@ -138,6 +139,7 @@ class SharingPanel:
             links.on_click(lambda event: self._links(client_id, event.target.value))
             tab.handles.append(links)
             tab.links = links
+        banner.content = ROLE_TEXT.get(role or "", "**Not connected**")
 
     def _links(self, client_id: int, button: str) -> None:
         tab = self._tabs.get(client_id)

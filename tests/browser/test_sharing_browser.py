@@ -58,23 +58,24 @@ def test_an_observer_cannot_steer_an_operator_does_and_the_audit_shows_both(shar
     wait_until(lambda: clients_with_role(shared, OBSERVER))
     observer_id = clients_with_role(shared, OBSERVER)[0]
     start = observer.get_by_role("button", name="Start", exact=True)
-    assert start.evaluate("e => getComputedStyle(e).pointerEvents") == "none"
+    expect(start).to_have_css("pointer-events", "none", timeout=30_000)  # greyed out and not clickable
     start.click(force=True)  # a click where the button is lands on the panel behind it
     start.dispatch_event("click")  # a click forced onto the button itself: the server refuses it
     wait_until(lambda: shared.sharing.refused[observer_id] >= 1)
     open_tab(observer, "Tune")
     tau_m = observer.locator(f'[id="{widget_id(observer, "tau_m [N·m]")}"]')
-    assert tau_m.evaluate("e => getComputedStyle(e).pointerEvents") == "none"
+    expect(tau_m).to_have_css("pointer-events", "none", timeout=30_000)
     assert shared.runtime.paused and shared.runtime.status().t == 0.0
     open_tab(observer, "Sessions")  # the list it cannot open as a dropdown is shown as text
     expect(observer.get_by_text(re.compile(r"\(view only\): "))).to_be_visible(timeout=30_000)
 
+    observer.context.close()  # one software-rendered 3D view at a time: a loaded machine stalls on two
+
     operator = open_as(browser, shared, OPERATOR)
-    operator.get_by_role("button", name="Start", exact=True).click()
+    operator.get_by_role("button", name="Start", exact=True).click(timeout=60_000)
     wait_until(lambda: not shared.runtime.paused)
     open_tab(operator, "Status")
     expect(operator.get_by_text(re.compile(r"operator.*pressed Run: Start"))).to_be_visible(timeout=30_000)
     expect(operator.get_by_text(re.compile(r"observer.*refused \(does not steer\): pressed Run: Start"))
            ).to_be_visible(timeout=30_000)
-    for page in (observer, operator):
-        page.context.close()
+    operator.context.close()
