@@ -52,8 +52,38 @@ class LimsKit:
 
     @cached_property
     def description(self) -> LimsDescription:
-        """The validated robot file."""
-        return load_lims_description(self.robot_file)
+        """The validated robot file: its schema, then every experiment's runs against the declarations."""
+        description = load_lims_description(self.robot_file)
+        for name in description.controller_presets:
+            if name not in CONTROLLERS:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}: unknown controller; "
+                                     f"available: {', '.join(CONTROLLERS)}")
+        for name, entry in description.experiments.items():
+            for controller in entry.get("controllers") or CONTROLLERS:
+                if controller not in CONTROLLERS:
+                    raise RobotFileError(f"{self.robot_file}: experiments.{name}.controllers: unknown controller "
+                                         f"{controller!r}; available: {', '.join(CONTROLLERS)}")
+                self._check_variants(description, name, controller)
+            for metric, by_controller in (entry.get("paper") or {}).items():
+                for controller in by_controller:
+                    if controller not in CONTROLLERS:
+                        raise RobotFileError(f"{self.robot_file}: experiments.{name}.paper.{metric}.{controller}: "
+                                             f"unknown controller; available: {', '.join(CONTROLLERS)}")
+        return description
+
+    def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:
+        """Every variant of `experiment` gives `controller` a valid, consistent parameter set."""
+        declared = self._declared(description, experiment, controller)
+        names = {p.name for p in declared}
+        for index, variant in enumerate(description.experiments[experiment].get("variants") or [{}]):
+            unknown = [k for k in variant if k not in names and not self._declared_anywhere(k)]
+            if unknown:
+                raise RobotFileError(f"{self.robot_file}: experiments.{experiment}.variants[{index}].{unknown[0]}: "
+                                     "unknown parameter")
+            try:
+                ParamSet.of(declared, {k: v for k, v in variant.items() if k in names})
+            except ParamError as exc:
+                raise RobotFileError(f"{self.robot_file}: experiments.{experiment}.variants[{index}]: {exc}") from None
 
     @property
     def title(self) -> str:
@@ -73,9 +103,13 @@ class LimsKit:
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
         require_choice("controller", controller, CONTROLLERS)
+        require_choice("experiment", experiment, self.experiments)
+        return self._declared(self.description, experiment, controller)
+
+    def _declared(self, description: LimsDescription, experiment: str, controller: str) -> list[Param]:
         declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
-        entry = self.experiment(experiment)
-        preset = self.description.controller_presets.get(controller, {}).get("values", {})
+        entry = description.experiments[experiment]
+        preset = (description.controller_presets.get(controller) or {}).get("values", {})
         variants = entry.get("variants") or [{}]
         layers = (
             (f"controllers.{controller}.values", preset, True),

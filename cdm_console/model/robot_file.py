@@ -1,20 +1,27 @@
 """Loading and validating robot files (`robots/<name>/robot.yaml`).
 
 A robot file is nested YAML. Physical numbers are written as quantities,
-``{value: 31, unit: mm, source: "Appendix"}``, and converted to SI on load. A schema names
-every allowed field; unknown keys, missing keys, wrong types or units and non-physical values
-are refused with a `RobotFileError` that names the file, the field and what was expected.
+``{value: 31, unit: mm, source: "Appendix"}``, and converted to SI on load. Each robot declares
+its file as pydantic models (`Section` subclasses; quantities annotated with `Quantity`), so one
+schema names every field with its type, unit, range and description, and can be listed
+(`schema_fields`) for the robot-file reference. Unknown, missing or duplicate keys, wrong types or
+units, non-physical values and broken relations between fields are refused with a
+`RobotFileError`: one line naming the file, the field path and what was expected.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+import re
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from types import UnionType
+from typing import Annotated, Any, Union, get_args, get_origin
 
 import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic_core import PydanticCustomError, core_schema
 
 from cdm_console.params import UNIT_TO_SI
 
@@ -37,105 +44,322 @@ DIMENSIONS: dict[str, tuple[str, ...]] = {
     "lead": ("m/rad",),
     "speed": ("m/s", "mm/s"),
     "lin_damping": ("N·s/m",),
+    "acceleration": ("m/s²",),
+    "strain_stiffness": ("N",),
+    "strain_damping": ("N·s",),
+    "gain_per_rad": ("m/(s·rad)",),
 }
+
+#: Largest file read (a robot file is a few kB; anything far bigger is not one).
+MAX_FILE_BYTES = 1_000_000
 
 
 class RobotFileError(ValueError):
     """A robot file was refused; the message names the file, the field and what was expected."""
 
 
+class Section(BaseModel):
+    """One mapping of a robot file: every key declared, none unknown, values of their exact type."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+
 @dataclass(frozen=True)
 class Quantity:
-    """Schema entry for a physical number: its dimension and the allowed range in SI."""
+    """Annotation of a `{value, unit, source}` field: its dimension and allowed SI range.
+
+    Used as ``Annotated[float, Quantity("length")]``; the validated field holds the SI value
+    (a tuple of them when `per_item`). `maximum` is in SI, inclusive.
+    """
 
     dimension: str
     positive: bool = True
     """Require value > 0 (masses, lengths, stiffnesses)."""
     nonnegative: bool = False
-    """Require value >= 0 (damping, offsets that may be zero)."""
-    optional: bool = False
+    """Require value >= 0 (damping, offsets that may be zero); wins over `positive`."""
+    maximum: float | None = None
+    per_item: bool = False
+    """The value is a list of numbers (one per module), each checked."""
+    extra_keys: tuple[str, ...] = ()
+    """Further numeric keys allowed beside value (e.g. 'uncertainty'), converted with the same unit."""
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """Units this field may be written in."""
+        return DIMENSIONS[self.dimension]
+
+    def range_text(self) -> str:
+        """The allowed range in words, e.g. '> 0' or '>= 0 and <= 1e+05 Hz'."""
+        parts = [">= 0"] if self.nonnegative else ([" > 0"] if self.positive else [])
+        if self.maximum is not None:
+            parts.append(f"<= {self.maximum:g} {self.units[0]}")
+        return " and ".join(p.strip() for p in parts) or "any finite value"
+
+    def expectation(self) -> str:
+        """What a valid entry looks like, for messages and the reference."""
+        value = "value: [numbers]" if self.per_item else "value"
+        keys = ", ".join((value, *self.extra_keys))
+        return f"{{{keys}, unit: {' or '.join(self.units)}, source}} ({self.dimension} {self.range_text()})"
+
+    def to_si(self, entry: Any) -> Any:
+        """Check one entry and return its SI value (and extra keys: a dict)."""
+        if not isinstance(entry, dict) or "value" not in entry or "unit" not in entry:
+            raise _error(f"expected {self.expectation()}, got {_short(entry)}")
+        allowed = ("value", "unit", "source", "note", *self.extra_keys)
+        extra = sorted(set(entry) - set(allowed), key=str)
+        if extra:
+            raise _error(f"unknown key {extra[0]!r}; allowed: {', '.join(allowed)}")
+        if not isinstance(entry.get("source"), str) or not entry["source"].strip():
+            raise _error(".source: every number needs a source (table, equation or 'assumption: ...')")
+        unit = entry["unit"]
+        if unit not in self.units:
+            raise _error(f".unit: expected {' or '.join(self.units)} ({self.dimension}), got {_short(unit)}")
+        value = self._number(entry["value"], unit, "value")
+        if not self.extra_keys:
+            return value
+        out = {"value": value}
+        for key in self.extra_keys:
+            if key not in entry:
+                raise _error(f".{key}: missing; expected a number in {unit}")
+            out[key] = self._number(entry[key], unit, key)
+        return out
+
+    def _number(self, raw: Any, unit: str, key: str) -> Any:
+        if self.per_item:
+            if not isinstance(raw, list) or not raw:
+                raise _error(f".{key}: expected a non-empty list of finite numbers, got {_short(raw)}")
+            return tuple(self._one(item, unit, f"{key}[{i}]") for i, item in enumerate(raw))
+        return self._one(raw, unit, key)
+
+    def _one(self, number: Any, unit: str, key: str) -> float:
+        if isinstance(number, bool) or not isinstance(number, (int, float)) or not math.isfinite(number):
+            raise _error(f".{key}: expected a finite number, got {_short(number)}")
+        si = float(number) * UNIT_TO_SI[unit]
+        if not math.isfinite(si):
+            raise _error(f".{key}: {number!r} {unit} is too large")
+        if self.nonnegative and si < 0:
+            raise _error(f": must be >= 0 (non-physical), got {number!r} {unit}")
+        if self.positive and not self.nonnegative and not si > 0:
+            raise _error(f": must be > 0 (non-physical), got {number!r} {unit}")
+        if self.maximum is not None and si > self.maximum:
+            raise _error(f": must be <= {self.maximum:g} {self.units[0]}, got {number!r} {unit}")
+        return si
+
+    def __get_pydantic_core_schema__(self, source: Any, handler: Any) -> core_schema.CoreSchema:
+        return core_schema.no_info_plain_validator_function(self.to_si)
+
+    def __get_pydantic_json_schema__(self, schema: Any, handler: Any) -> dict[str, Any]:
+        return {"type": "object", "x-dimension": self.dimension, "x-units": list(self.units),
+                "x-range": self.range_text(), "x-expected": self.expectation()}
 
 
-@dataclass(frozen=True)
-class Scalar:
-    """Schema entry for a plain YAML value (number, string, bool, list or mapping)."""
-
-    types: tuple[type, ...]
-    optional: bool = False
+def _error(message: str) -> PydanticCustomError:
+    """A validation error whose text `_format` joins to the field path ('.key: ...' or ': ...')."""
+    return PydanticCustomError("robot_file", "{text}", {"text": message})
 
 
-Schema = Mapping[str, "Quantity | Scalar | Mapping[str, Any]"]
+def _short(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def param_value(value: Any) -> bool | int | float | str:
+    """A parameter value in a preset, `set` or variant: a finite number, true/false or text."""
+    if isinstance(value, bool | str) or (isinstance(value, int | float) and math.isfinite(value)):
+        return value
+    raise _error(f": expected a finite number, true/false or text, got {_short(value)}")
+
+
+def relation(field: str, text: str) -> PydanticCustomError:
+    """Error of a relation between fields of a section (`field` relative to the section)."""
+    return _error(f".{field}: {text}")
+
+
+# ---------------------------------------------------------------------------------------- YAML
+
+
+_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)"
+                    r"|\.(?:nan|NaN|NAN))$")
+_BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
+_REPLACED = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")
+
+
+class _Loader(yaml.SafeLoader):
+    """Safe YAML with the YAML 1.2 core scalars (1e300 is a number, 1_0 and yes are text),
+    duplicate keys refused and aliases refused (a recursive alias cannot be validated)."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            mark = self.peek_event().start_mark
+            raise yaml.MarkedYAMLError(problem="aliases (*name) are not allowed in a robot file", problem_mark=mark)
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, (dict, list)):
+                raise yaml.MarkedYAMLError(problem="a key must be text or a number", problem_mark=key_node.start_mark)
+            if key in seen:
+                raise yaml.MarkedYAMLError(problem=f"duplicate key {key!r}", problem_mark=key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, rx) for tag, rx in resolvers if tag not in _REPLACED]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_Loader.add_implicit_resolver("tag:yaml.org,2002:bool", _BOOL, list("tTfF"))
+_Loader.add_implicit_resolver("tag:yaml.org,2002:int", _INT, list("-+0123456789"))
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT, list("-+.0123456789"))
+_Loader.add_constructor("tag:yaml.org,2002:bool", lambda loader, node: node.value.lower() == "true")
+_Loader.add_constructor("tag:yaml.org,2002:int", lambda loader, node: int(node.value, 0)
+                        if node.value[:2] in ("0o", "0x") else int(node.value, 10))
+_Loader.add_constructor("tag:yaml.org,2002:float", lambda loader, node: float(
+    node.value.lower().replace(".inf", "inf").replace(".nan", "nan")))
+
+
+def parse_yaml(text: str) -> Any:
+    """Parse YAML text with the robot-file rules (see `_Loader`)."""
+    return yaml.load(text, Loader=_Loader)  # _Loader is a SafeLoader
 
 
 def load_yaml(path: Path) -> dict[str, Any]:
-    """Parse a YAML mapping, turning parse errors into a `RobotFileError` naming the file."""
+    """Read and parse a robot file; every failure is a one-line `RobotFileError` naming the file."""
+    if path.is_dir():
+        raise RobotFileError(f"{path}: is a folder; expected a robot.yaml file")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise RobotFileError(f"{path}: file not found") from None
-    except yaml.YAMLError as exc:
-        raise RobotFileError(f"{path}: not valid YAML: {exc}") from None
+    except OSError as exc:
+        raise RobotFileError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise RobotFileError(f"{path}: {len(raw)} bytes; a robot file is at most {MAX_FILE_BYTES} bytes")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise RobotFileError(f"{path}: not UTF-8 text (byte {exc.start}: {raw[exc.start:exc.start + 1]!r})") from None
+    try:
+        data = parse_yaml(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        raise RobotFileError(f"{path}: not valid YAML: {where}{exc.problem or exc.context}") from None
+    except (yaml.YAMLError, RecursionError, ValueError) as exc:
+        raise RobotFileError(f"{path}: not valid YAML: {' '.join(str(exc).split())[:200]}") from None
     if not isinstance(data, dict):
         raise RobotFileError(f"{path}: expected a mapping at the top level, got {type(data).__name__}")
     return data
 
 
-def validate(data: Mapping[str, Any], schema: Schema, path: Path, prefix: str = "") -> dict[str, Any]:
-    """Check `data` against `schema`; return a copy with quantities converted to SI floats."""
-    where = f"{path}: " if prefix == "" else f"{path}: {prefix}"
-    unknown = sorted(set(data) - set(schema))
-    if unknown:
-        allowed = ", ".join(sorted(schema))
-        raise RobotFileError(f"{where}unknown key {unknown[0]!r}; allowed here: {allowed}")
-    result: dict[str, Any] = {}
-    for key, spec in schema.items():
-        field = f"{prefix}{key}"
-        if key not in data:
-            if getattr(spec, "optional", False):
-                continue
-            raise RobotFileError(f"{path}: {field}: missing; expected {_expectation(spec)}")
-        value = data[key]
-        if isinstance(spec, Quantity):
-            result[key] = _quantity(value, spec, path, field)
-        elif isinstance(spec, Scalar):
-            if isinstance(value, bool) and bool not in spec.types:
-                raise RobotFileError(f"{path}: {field}: expected {_expectation(spec)}, got {value!r}")
-            if not isinstance(value, spec.types):
-                raise RobotFileError(f"{path}: {field}: expected {_expectation(spec)}, got {value!r}")
-            result[key] = value
+# ---------------------------------------------------------------------------------- validation
+
+
+def validate(data: Mapping[str, Any], model: type[Section], path: Path) -> dict[str, Any]:
+    """Check `data` against `model`; return plain data with quantities converted to SI floats."""
+    try:
+        return model.model_validate(data).model_dump()
+    except ValidationError as exc:
+        errors = sorted(exc.errors(), key=lambda e: e["type"] != "extra_forbidden")  # a misspelt key first
+        raise RobotFileError(f"{path}: {_format(errors[0], model)}") from None
+    except RecursionError:
+        raise RobotFileError(f"{path}: nested too deeply") from None
+
+
+def _format(error: Mapping[str, Any], model: type[Section]) -> str:
+    """One error as 'field.path: what was expected, got what'."""
+    loc = [part for part in error["loc"] if not (isinstance(part, str) and part.startswith("function-"))]
+    field = ".".join(f"[{p}]" if isinstance(p, int) else str(p) for p in loc).replace(".[", "[")
+    kind = error["type"]
+    if kind == "robot_file":
+        text = error["ctx"]["text"]
+        if not field:
+            return text.lstrip(".: ")
+        return f"{field}{text}" if text.startswith((".", ":")) else f"{field}: {text}"
+    if kind == "missing":
+        return f"{field}: missing; expected {_expected(model, loc)}"
+    if kind == "extra_forbidden":
+        allowed = ", ".join(_allowed(model, loc[:-1]))
+        return f"{field}: unknown key {loc[-1]!r}; allowed here: {allowed}"
+    message = error["msg"].removeprefix("Value error, ")
+    return f"{field or 'top level'}: {message[:1].lower()}{message[1:]}, got {_short(error.get('input'))}"
+
+
+def _walk(model: Any, loc: list[Any]) -> Any:
+    """The annotation reached from `model` along `loc` (a Quantity, a model, a type; None if lost)."""
+    node: Any = model
+    for part in loc:
+        node = _unwrap(node)
+        if isinstance(node, type) and issubclass(node, BaseModel):
+            info = node.model_fields.get(part)
+            if info is None:
+                return None
+            node = _annotation(info)
+        elif get_origin(node) is dict:
+            node = get_args(node)[1]
+        elif get_origin(node) in (list, tuple) and isinstance(part, int):
+            node = get_args(node)[0]
         else:
-            if not isinstance(value, dict):
-                raise RobotFileError(f"{path}: {field}: expected a mapping, got {value!r}")
-            result[key] = validate(value, spec, path, prefix=f"{field}.")
-    return result
+            return None
+    return _unwrap(node)
 
 
-def _expectation(spec: Any) -> str:
-    if isinstance(spec, Quantity):
-        units = " or ".join(DIMENSIONS[spec.dimension])
-        sign = " > 0" if spec.positive else (" >= 0" if spec.nonnegative else "")
-        return f"{{value, unit: {units}, source}} ({spec.dimension}{sign})"
-    if isinstance(spec, Scalar):
-        return " or ".join(t.__name__ for t in spec.types)
-    return "a mapping"
+def _unwrap(node: Any) -> Any:
+    """`Annotated[T, Quantity]` -> the Quantity, `Annotated[T, ...]` -> T, `T | None` -> T."""
+    if get_origin(node) is Annotated:
+        quantity = next((m for m in node.__metadata__ if isinstance(m, Quantity)), None)
+        return quantity if quantity is not None else _unwrap(get_args(node)[0])
+    if get_origin(node) in (Union, UnionType):
+        options = [a for a in get_args(node) if a is not type(None)]
+        return _unwrap(options[0]) if len(options) == 1 else node
+    return node
 
 
-def _quantity(value: Any, spec: Quantity, path: Path, field: str) -> float:
-    expected = _expectation(spec)
-    if not isinstance(value, dict) or "value" not in value or "unit" not in value:
-        raise RobotFileError(f"{path}: {field}: expected {expected}, got {value!r}")
-    extra = sorted(set(value) - {"value", "unit", "source", "note"})
-    if extra:
-        raise RobotFileError(f"{path}: {field}: unknown key {extra[0]!r}; allowed: value, unit, source, note")
-    number, unit = value["value"], value["unit"]
-    if isinstance(number, bool) or not isinstance(number, (int, float)) or not math.isfinite(number):
-        raise RobotFileError(f"{path}: {field}.value: expected a finite number, got {number!r}")
-    if unit not in DIMENSIONS[spec.dimension]:
-        units = " or ".join(DIMENSIONS[spec.dimension])
-        raise RobotFileError(f"{path}: {field}.unit: expected {units} ({spec.dimension}), got {unit!r}")
-    si = float(number) * UNIT_TO_SI[unit]
-    if spec.positive and not si > 0:
-        raise RobotFileError(f"{path}: {field}: must be > 0 (non-physical), got {number!r} {unit}")
-    if spec.nonnegative and si < 0:
-        raise RobotFileError(f"{path}: {field}: must be >= 0 (non-physical), got {number!r} {unit}")
-    return si
+def _annotation(info: Any) -> Any:
+    """A field's type, or its Quantity when it has one."""
+    quantity = next((m for m in info.metadata if isinstance(m, Quantity)), None)
+    return quantity if quantity is not None else info.annotation
+
+
+def _expected(model: type[Section], loc: list[Any]) -> str:
+    node = _walk(model, loc)
+    if isinstance(node, Quantity):
+        return node.expectation()
+    if isinstance(node, type) and issubclass(node, BaseModel):
+        return f"a mapping of {', '.join(node.model_fields)}"
+    return getattr(node, "__name__", None) or str(node or "a value").replace("typing.", "")
+
+
+def _allowed(model: type[Section], loc: list[Any]) -> list[str]:
+    node = _walk(model, loc)
+    if isinstance(node, type) and issubclass(node, BaseModel):
+        return sorted(node.model_fields)
+    return []
+
+
+def schema_fields(model: type[Section], prefix: str = "") -> Iterator[dict[str, Any]]:
+    """Every field of a robot-file schema: path, type, unit(s), range, required, description."""
+    for name, info in model.model_fields.items():
+        path = f"{prefix}{name}"
+        node = _annotation(info)
+        entry = {"path": path, "required": info.is_required(), "description": info.description or ""}
+        if isinstance(node, Quantity):
+            yield {**entry, "type": "quantity list" if node.per_item else "quantity", "dimension": node.dimension,
+                   "units": node.units, "range": node.range_text()}
+        elif isinstance(node, type) and issubclass(node, BaseModel):
+            yield {**entry, "type": "section"}
+            yield from schema_fields(node, f"{path}.")
+        else:
+            yield {**entry, "type": str(node).replace("typing.", ""), "range": _constraint_text(info)}
+
+
+def _constraint_text(info: Any) -> str:
+    parts = []
+    for meta in info.metadata:
+        for attr, word in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<="), ("min_length", "length >=")):
+            if getattr(meta, attr, None) is not None:
+                parts.append(f"{word} {getattr(meta, attr)}")
+    return " and ".join(parts)
