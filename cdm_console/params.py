@@ -25,6 +25,8 @@ UNIT_TO_SI: dict[str, float] = {
     "N·m/rad": 1.0,
     "N·m·s/rad": 1.0,
     "N·s/m": 1.0,
+    "N·s": 1.0,
+    "m/s²": 1.0,
     "mm/s": 1e-3,
     "m/s": 1.0,
     "m/rad": 1.0,

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+from functools import cached_property
+from pathlib import Path
 from typing import Any
 
 from cdm_console.control.cdsm.params import CONTROLLERS, declared
 from cdm_console.model.cdsm.description import CdsmDescription, load_description
-from cdm_console.params import Param, require_choice
+from cdm_console.model.robot_file import RobotFileError
+from cdm_console.params import Param, ParamError, require_choice
+from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
 
 EXPERIMENTS = ("charging",)
@@ -22,9 +26,29 @@ class CdsmKit:
     default_controller = "theorem1"
     default_experiment = "charging"
 
-    @property
+    def __init__(self, robot_file: Path | None = None) -> None:
+        self.robot_file = robot_file or ROBOTS_DIR / "cdsm_3dof" / "robot.yaml"
+
+    def with_robot_file(self, robot_file: Path) -> CdsmKit:
+        """The same kit reading another robot file (validated now)."""
+        kit = CdsmKit(robot_file)
+        _ = kit.description
+        return kit
+
+    @cached_property
     def description(self) -> CdsmDescription:
-        return load_description()
+        """The validated robot file; each preset is checked against its controller's declarations."""
+        description = load_description(self.robot_file)
+        for controller in CONTROLLERS:
+            try:
+                names = {p.name for p in declared(description, controller)}
+            except ParamError as exc:
+                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values: {exc}") from None
+            unknown = sorted(set(description.presets[controller]["values"]) - names)
+            if unknown:
+                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values.{unknown[0]}: "
+                                     "unknown parameter")
+        return description
 
     def _check(self, experiment: str, controller: str) -> None:
         require_choice("experiment", experiment, EXPERIMENTS)
@@ -41,7 +65,7 @@ class CdsmKit:
         self._check(experiment, controller)
         if calibration != "none":
             raise ValueError(f"cdsm_3dof has no calibration; got {calibration!r}")
-        return CdsmSimulation(controller, overrides)
+        return CdsmSimulation(controller, overrides, self.description)
 
     def variants(self, experiment: str) -> list[dict[str, Any]]:
         """One run per controller; the paper varies nothing else."""

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 from functools import cached_property
+from pathlib import Path
 from typing import Any
 
+from cdm_console.model.robot_file import RobotFileError
 from cdm_console.model.zylon.description import ZylonDescription, load_description
-from cdm_console.params import Param, ParamSet, require_choice
+from cdm_console.params import Param, ParamError, ParamSet, require_choice
+from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
 
@@ -24,10 +27,22 @@ class ZylonKit:
     default_controller = "full_state"
     default_experiment = "random_steps"
 
+    def __init__(self, robot_file: Path | None = None) -> None:
+        self.robot_file = robot_file or ROBOTS_DIR / "zylon_6dof" / "robot.yaml"
+
+    def with_robot_file(self, robot_file: Path) -> ZylonKit:
+        """The same kit reading another robot file (validated now)."""
+        kit = ZylonKit(robot_file)
+        try:
+            kit.declared_params(kit.default_experiment, kit.default_controller)
+        except ParamError as exc:
+            raise RobotFileError(f"{robot_file}: {exc}") from None
+        return kit
+
     @cached_property
     def description(self) -> ZylonDescription:
         """The validated robot.yaml."""
-        return load_description()
+        return load_description(self.robot_file)
 
     @property
     def title(self) -> str:

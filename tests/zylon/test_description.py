@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cdm_console.model.zylon.description import ROBOT_DIR, DescriptionError, ZylonDescription, load_description
+from cdm_console.model.robot_file import RobotFileError
+from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description
 from cdm_console.model.zylon.urdf import build_urdf
 
 
@@ -45,15 +46,15 @@ def _write_variant(tmp_path: Path, old: str, new: str) -> Path:
 @pytest.mark.parametrize(
     ("old", "new", "message"),
     [
-        ("unit: kg, source", "unit: lb, source", "arm.module_mass.unit: unknown unit 'lb'"),
+        ("unit: kg, source", "unit: lb, source", "arm.module_mass.unit: expected kg"),
         ("[197, 197, 170, 170, 136, 136]", "[197, 197, 170, 170, 136]", "arm.module_com.value: expected 6"),
         ("[197, 197, 170, 170, 136, 136]", "[197, 197, -170, 170, 136, 136]", "arm.module_com: must be > 0"),
-        ('source: "Table 1, K_1"', 'note: "no source"', "cable.k1: expected {value, unit, source}"),
-        ("uncertainty: 1.73e+4, ", "", "cable.k1.uncertainty: expected a number"),
+        ('source: "Table 1, K_1"', 'note: "no source"', "cable.k1.source: every number needs a source"),
+        ("uncertainty: 1.73e+4, ", "", "cable.k1.uncertainty: missing; expected a number"),
     ],
 )
 def test_bad_files_are_refused_naming_the_field(tmp_path: Path, old: str, new: str, message: str) -> None:
-    with pytest.raises(DescriptionError, match=message.replace("{", r"\{").replace("[", r"\[")):
+    with pytest.raises(RobotFileError, match=message.replace("{", r"\{").replace("[", r"\[")):
         load_description(_write_variant(tmp_path, old, new))
 
 

@@ -11,14 +11,15 @@ import math
 from dataclasses import dataclass, replace
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
+from pydantic import Field, PlainValidator, model_validator
 
 from cdm_console.model.cdsm.geometry import ArmGeometry
 from cdm_console.model.cdsm.regressor import paper_parameters
 from cdm_console.model.cdsm.routing import CableRouting
-from cdm_console.model.robot_file import Quantity, RobotFileError, Scalar, load_yaml, validate
+from cdm_console.model.robot_file import Quantity, Section, load_yaml, param_value, relation, validate
 
 ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "cdsm_3dof"
 @dataclass(frozen=True)
@@ -77,55 +78,191 @@ class CdsmDescription:
                                 np.array([lk.inertia_zz for lk in self.links]), friction)
 
 
-def _q(dimension: str, *, signed: bool = False, nonnegative: bool = False) -> Quantity:
-    return Quantity(dimension, positive=not (signed or nonnegative), nonnegative=nonnegative)
+def _q(dimension: str, *, signed: bool = False, nonnegative: bool = False, maximum: float | None = None) -> Any:
+    return Annotated[float, Quantity(dimension, positive=not (signed or nonnegative), nonnegative=nonnegative,
+                                     maximum=maximum)]
 
 
-_LINK = {"mass": _q("mass"), "inertia_yy": _q("inertia"), "com_x": _q("length", signed=True),
-         "com_y": _q("length", signed=True), "com_z": _q("length", signed=True)}
-_PRESET = {"source": Scalar((str,)), "values": Scalar((dict,))}
-SCHEMA: dict[str, Any] = {
-    "name": Scalar((str,)), "title": Scalar((str,)), "urdf": Scalar((str,)),
-    "arm": {"length_1": _q("length"), "length_2": _q("length"), "length_3": _q("length"),
-            "elbow_sign": _q("ratio", signed=True)},
-    "links": {"link1": _LINK, "link2": _LINK, "link3": _LINK},
-    "off_axis_inertia_ratio": _q("ratio"),
-    "routing": {
-        **{f"neutral_{j}": _q("angle", signed=True) for j in (1, 2, 3)},
-        "eyelet_depth": _q("length"), "guide_pitch": _q("length"),
-        **{key: _q("length") for key in ("arm_link1_j1", "arm_link2_j1", "arm_link2_j2", "arm_link3_j1",
-                                          "arm_link3_j2", "arm_link3_j3")},
-        "capstan_mu": _q("ratio", nonnegative=True), "capstan_v_sat": _q("speed"),
-    },
-    "actuators": {"lead_per_rad": _q("lead"), "motor_inertia": _q("inertia"), "screw_inertia": _q("inertia"),
-                  "slider_mass": _q("mass"), "slider_damping": _q("lin_damping", nonnegative=True)},
-    "cables": {"stiffness": _q("stiffness"), "damping": _q("lin_damping", nonnegative=True)},
-    "joints": {"viscous_friction": _q("rot_damping", nonnegative=True)},
-    "sensors": {"joint_encoder_bits": _q("count"), "motor_encoder_bits": _q("count"),
-                "tension_resolution": _q("force")},
-    "rates": {"control_period": _q("time"), "plant_step": _q("time")},
-    "tensions": {"t_min": _q("force"), "t_max": _q("force")},
-    "plant_truth": {"routing_error": _q("length", nonnegative=True),
-                    "routing_error_seed": _q("count", nonnegative=True)},
-    "path": {"radius": _q("length"), "central_angle": _q("angle"), "phi0": _q("angle", signed=True),
-             "phi1": _q("angle", signed=True), "centre_x": _q("length", signed=True),
-             "centre_y": _q("length", signed=True), "arc_duration": _q("time"), "line_length": _q("length"),
-             "line_duration": _q("time"), "initial_error": _q("angle", nonnegative=True)},
-    "controllers": {"theorem1": _PRESET, "theorem2": _PRESET, "pid": _PRESET},
-}
+Length, SignedLength, Angle = _q("length"), _q("length", signed=True), _q("angle", signed=True)
+Time = _q("time", maximum=600.0)
+Mass, Inertia = _q("mass"), _q("inertia")
+Bits = _q("count", maximum=64)
+ParamValue = Annotated[Any, PlainValidator(param_value)]
+#: Most plant steps per control period.
+MAX_PLANT_STEPS_PER_TICK = 1000
+
+
+class LinkSection(Section):
+    """Inertial data of one link (Table 2), in the paper's frame O_k."""
+
+    mass: Mass
+    inertia_yy: Inertia
+    com_x: SignedLength
+    com_y: SignedLength
+    com_z: SignedLength
+
+
+class Links(Section):
+    """The three links."""
+
+    link1: LinkSection
+    link2: LinkSection
+    link3: LinkSection
+
+
+class Arm(Section):
+    """Link lengths and the inverse-kinematics branch."""
+
+    length_1: Length
+    length_2: Length
+    length_3: Length
+    elbow_sign: Annotated[float, Quantity("ratio", positive=False)]
+
+    @model_validator(mode="after")
+    def _sign(self) -> Arm:
+        if self.elbow_sign not in (1.0, -1.0):
+            raise relation("elbow_sign", f"expected 1 or -1, got {self.elbow_sign:g}")
+        return self
+
+
+class Routing(Section):
+    """The routing recipe expanded into 36 attachment points (see robot.yaml)."""
+
+    neutral_1: Angle
+    neutral_2: Angle
+    neutral_3: Angle
+    eyelet_depth: Length
+    guide_pitch: Length
+    arm_link1_j1: Length
+    arm_link2_j1: Length
+    arm_link2_j2: Length
+    arm_link3_j1: Length
+    arm_link3_j2: Length
+    arm_link3_j3: Length
+    capstan_mu: Annotated[float, Quantity("ratio", nonnegative=True, maximum=2.0)]
+    capstan_v_sat: Annotated[float, Quantity("speed")]
+
+
+class Actuators(Section):
+    """The ball-screw drives (eqs. 8-9)."""
+
+    lead_per_rad: Annotated[float, Quantity("lead")]
+    motor_inertia: Inertia
+    screw_inertia: Inertia
+    slider_mass: Mass
+    slider_damping: Annotated[float, Quantity("lin_damping", nonnegative=True)]
+
+
+class CablesSection(Section):
+    """Lumped input-side cable stiffness and damping."""
+
+    stiffness: Annotated[float, Quantity("stiffness")]
+    damping: Annotated[float, Quantity("lin_damping", nonnegative=True)]
+
+
+class Joints(Section):
+    """Joint friction."""
+
+    viscous_friction: Annotated[float, Quantity("rot_damping", nonnegative=True)]
+
+
+class SensorsSection(Section):
+    """Encoder and load-cell resolutions."""
+
+    joint_encoder_bits: Bits
+    motor_encoder_bits: Bits
+    tension_resolution: Annotated[float, Quantity("force")]
+
+
+class Rates(Section):
+    """Control period and plant step: the step divides the period a whole number of times (bounded)."""
+
+    control_period: Annotated[float, Quantity("time", maximum=1.0)]
+    plant_step: Annotated[float, Quantity("time")]
+
+    @model_validator(mode="after")
+    def _whole_multiple(self) -> Rates:
+        ratio = self.control_period / self.plant_step
+        if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
+            raise relation("plant_step", "expected rates.control_period to be a whole multiple of it")
+        if ratio > MAX_PLANT_STEPS_PER_TICK:
+            raise relation("plant_step", f"expected at most {MAX_PLANT_STEPS_PER_TICK} plant steps per control period")
+        return self
+
+
+class Tensions(Section):
+    """Bounds of the tension distribution, 0 < T_min < T_max."""
+
+    t_min: Annotated[float, Quantity("force")]
+    t_max: Annotated[float, Quantity("force")]
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Tensions:
+        if not self.t_min < self.t_max:
+            raise relation("t_min", "expected below tensions.t_max (T_min < T_max)")
+        return self
+
+
+class PlantTruth(Section):
+    """What only the plant reads: the seeded attachment-point error."""
+
+    routing_error: Annotated[float, Quantity("length", nonnegative=True, maximum=0.1)]
+    routing_error_seed: Annotated[float, Quantity("count", nonnegative=True, maximum=2**31 - 1)]
+
+
+class PathSection(Section):
+    """The charging path (Sec. 6.2.1)."""
+
+    radius: Length
+    central_angle: Annotated[float, Quantity("angle")]
+    phi0: Angle
+    phi1: Angle
+    centre_x: SignedLength
+    centre_y: SignedLength
+    arc_duration: Time
+    line_length: Length
+    line_duration: Time
+    initial_error: Annotated[float, Quantity("angle", nonnegative=True)]
+
+
+class Preset(Section):
+    """A controller preset: declared parameter names and values in their declared units."""
+
+    source: str = Field(min_length=1)
+    values: dict[str, ParamValue]
+
+
+class Controllers(Section):
+    """The presets of the three controllers."""
+
+    theorem1: Preset
+    theorem2: Preset
+    pid: Preset
+
+
+class CdsmFile(Section):
+    """`robots/cdsm_3dof/robot.yaml`."""
+
+    name: str = Field(min_length=1)
+    title: str = Field(min_length=1)
+    urdf: str = Field(min_length=1)
+    arm: Arm
+    links: Links
+    off_axis_inertia_ratio: Annotated[float, Quantity("ratio")]
+    routing: Routing
+    actuators: Actuators
+    cables: CablesSection
+    joints: Joints
+    sensors: SensorsSection
+    rates: Rates
+    tensions: Tensions
+    plant_truth: PlantTruth
+    path: PathSection
+    controllers: Controllers
+
+
+SCHEMA = CdsmFile
 """What robot.yaml may contain (validated by cdm_console.model.robot_file, quantities to SI)."""
-
-
-def _missing_source(node: Any, where: str = "") -> str | None:
-    """The first quantity without a source, if any (every number must say where it comes from)."""
-    if isinstance(node, dict):
-        if "value" in node and "unit" in node:
-            return None if str(node.get("source", "")).strip() else where
-        for key, value in node.items():
-            found = _missing_source(value, f"{where}.{key}" if where else key)
-            if found:
-                return found
-    return None
 
 
 def build_routing(r: dict[str, float], lengths: tuple[float, float, float]) -> CableRouting:
@@ -172,11 +309,7 @@ def perturbed(routing: CableRouting, std_m: float, seed: int) -> CableRouting:
 @cache
 def load_description(path: Path = ROBOT_DIR / "robot.yaml") -> CdsmDescription:
     """Parse and check robot.yaml (cached: the file is read once per process)."""
-    raw = load_yaml(path)
-    missing = _missing_source(raw)
-    if missing:
-        raise RobotFileError(f"{path}: {missing}: every number needs a source (table, equation or 'assumption: ...')")
-    data = validate(raw, SCHEMA, path)
+    data = validate(load_yaml(path), SCHEMA, path)
     arm = data["arm"]
     lengths = (arm["length_1"], arm["length_2"], arm["length_3"])
     links = tuple(

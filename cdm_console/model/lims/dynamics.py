@@ -21,6 +21,7 @@ import pinocchio as pin
 from cdm_console.model.lims.description import LimsDescription, LinkInertia
 from cdm_console.model.lims.trig_series import SeriesError, TrigSeries, identify
 from cdm_console.model.robot_file import RobotFileError
+from cdm_console.model.urdf_file import read_urdf_model
 
 FOREARM_JOINT = "elbow_2"
 TIP_FRAME = "tip"
@@ -29,7 +30,7 @@ URDF_JOINTS = ("elbow_1", "elbow_2")
 
 def build_model(description: LimsDescription, load_kg: float = 0.0) -> pin.Model:
     """The 2-joint Pinocchio model from the URDF, with a point load at the tip when `load_kg` > 0."""
-    model = pin.buildModelFromXML(description.urdf_path.read_text(encoding="utf-8"), mimic=False)
+    model = read_urdf_model(description.urdf_path, description.path, URDF_JOINTS, mimic=False)
     forearm = model.getJointId(FOREARM_JOINT)
     joint_distance_m = float(np.linalg.norm(model.jointPlacements[forearm].translation))
     _check_urdf_matches(description, model.inertias[forearm], joint_distance_m)

@@ -1,39 +1,25 @@
 """What the Zylon arm IS, read from `robots/zylon_6dof/robot.yaml` and converted to SI.
 
-Each number in the file is ``{value, unit, source}`` (lists for per-module values); a missing
-field, an unknown unit or a non-physical value is refused with a message naming the field.
+Each number in the file is ``{value, unit, source}`` (lists for per-module values); the schema
+below (`SCHEMA`) refuses a missing field, an unknown unit or a non-physical value naming the field.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
-import yaml
+from pydantic import Field, model_validator
+
+from cdm_console.model.robot_file import Quantity, Section, load_yaml, relation, validate
 
 #: Folder of this robot's files.
 ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "zylon_6dof"
 
-#: Units the file may use, with their factor to SI.
-_UNITS: dict[str, float] = {
-    "kg": 1.0,
-    "mm": 1e-3,
-    "m": 1.0,
-    "rad": 1.0,
-    "m/s²": 1.0,
-    "N": 1.0,
-    "N·s": 1.0,
-    "s": 1.0,
-    "m/(s·rad)": 1.0,
-    "m/rad": 1.0,
-    "-": 1.0,
-}
-
-
-class DescriptionError(ValueError):
-    """robot.yaml was refused; the message names the field and what was expected."""
+#: Longest random-step run: hold + steps and intervals (the recorder keeps one row per 10 ms tick).
+MAX_RUN_S = 3600.0
 
 
 @dataclass(frozen=True)
@@ -103,81 +89,134 @@ class ZylonDescription:
     step_amplitude_rad: float
 
 
-def _quantity(section: dict[str, Any], key: str, where: str, *, size: int | None = None) -> Any:
-    """One ``{value, unit, source}`` entry in SI: a float, or an array of `size` floats."""
-    field = f"{where}.{key}"
-    entry = section.get(key)
-    if not isinstance(entry, dict) or "value" not in entry or "unit" not in entry or "source" not in entry:
-        raise DescriptionError(f"{field}: expected {{value, unit, source}}, got {entry!r}")
-    unit = entry["unit"]
-    if unit not in _UNITS:
-        raise DescriptionError(f"{field}.unit: unknown unit {unit!r}; known: {', '.join(_UNITS)}")
-    value = entry["value"]
-    if size is None:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise DescriptionError(f"{field}.value: expected a number, got {value!r}")
-        return float(value) * _UNITS[unit]
-    array = np.asarray(value, dtype=float)
-    if array.shape != (size,) or not np.all(np.isfinite(array)):
-        raise DescriptionError(f"{field}.value: expected {size} finite numbers, got {value!r}")
-    return array * _UNITS[unit]
+PerModule = Annotated[tuple[float, ...], Quantity("length", per_item=True)]
 
 
-def _positive(value: Any, field: str) -> Any:
-    if not np.all(np.asarray(value) > 0):
-        raise DescriptionError(f"{field}: must be > 0 (non-physical), got {value!r}")
-    return value
+class InertiaModel(Section):
+    """How link inertia is derived (Table 2 gives none)."""
+
+    value: Literal["solid_cylinder"]
+    unit: Literal["-"]
+    source: str = Field(min_length=1)
 
 
-def _cable(section: dict[str, Any], *, uncertainty: bool) -> CableParams:
-    values = []
-    for key in ("k1", "c2", "k3", "c3"):
-        entry = section.get(key)
-        scale = _quantity(section, key, "cable")
-        if uncertainty:
-            if not isinstance(entry.get("uncertainty"), (int, float)):
-                raise DescriptionError(f"cable.{key}.uncertainty: expected a number (Table 1)")
-            scale = float(entry["uncertainty"]) * _UNITS[entry["unit"]]
-        values.append(_positive(scale, f"cable.{key}"))
-    return CableParams(*values)
+class ArmSection(Section):
+    """The six modules (Table 2), base to tip: one value per module in each list."""
+
+    module_mass: Annotated[tuple[float, ...], Quantity("mass", per_item=True)]
+    module_com: PerModule = Field(description="CoM from the module's joint axis, along the link")
+    link_length: PerModule
+    pulley_radius: PerModule
+    cable_length: PerModule
+    joint_limit: Annotated[float, Quantity("angle", maximum=3.1416)]
+    gravity: Annotated[float, Quantity("acceleration", maximum=100.0)]
+    inertia_model: InertiaModel
+
+    @model_validator(mode="after")
+    def _one_per_module(self) -> ArmSection:
+        n = len(self.module_mass)
+        for key in ("module_com", "link_length", "pulley_radius", "cable_length"):
+            if len(getattr(self, key)) != n:
+                raise relation(f"{key}.value", f"expected {n} numbers (one per module, as module_mass), "
+                                               f"got {len(getattr(self, key))}")
+        return self
+
+
+def _cable_entry(dimension: str) -> Any:
+    return Annotated[dict, Quantity(dimension, extra_keys=("uncertainty",))]
+
+
+class CableSection(Section):
+    """Four-element (Burgers) cable model of Table 1 with its uncertainty, and the pretension."""
+
+    k1: _cable_entry("strain_stiffness")
+    c2: _cable_entry("strain_damping")
+    k3: _cable_entry("strain_stiffness")
+    c3: _cable_entry("strain_damping")
+    pretension: Annotated[float, Quantity("force")]
+
+
+class ControllerSection(Section):
+    """Default gains, one per joint."""
+
+    kp3: Annotated[tuple[float, ...], Quantity("gain_per_rad", per_item=True)]
+    kp4: Annotated[tuple[float, ...], Quantity("lead", per_item=True)]
+
+
+class ExperimentSection(Section):
+    """The random-step run of Section 2.6.2; its whole length is bounded by MAX_RUN_S."""
+
+    hold: Annotated[float, Quantity("time")]
+    step_interval: Annotated[float, Quantity("time")]
+    last_interval: Annotated[float, Quantity("time")]
+    steps: Annotated[float, Quantity("ratio", maximum=1000)]
+    step_amplitude: Annotated[float, Quantity("angle")]
+
+    @model_validator(mode="after")
+    def _bounded(self) -> ExperimentSection:
+        if self.steps != int(self.steps) or self.steps < 2:
+            raise relation("steps", f"expected a whole number >= 2, got {self.steps:g}")
+        if run_length_s(self.hold, self.step_interval, self.last_interval, int(self.steps)) > MAX_RUN_S:
+            raise relation("hold", f"hold + (steps - 2) x step_interval + 2 x last_interval must be at most "
+                                   f"{MAX_RUN_S:g} s")
+        return self
+
+
+class ZylonFile(Section):
+    """`robots/zylon_6dof/robot.yaml`."""
+
+    name: str = Field(min_length=1)
+    title: str = Field(min_length=1)
+    arm: ArmSection
+    cable: CableSection
+    controller: ControllerSection
+    experiment: ExperimentSection
+
+    @model_validator(mode="after")
+    def _gains_per_joint(self) -> ZylonFile:
+        n = len(self.arm.module_mass)
+        for key in ("kp3", "kp4"):
+            if len(getattr(self.controller, key)) != n:
+                raise relation(f"controller.{key}.value", f"expected {n} numbers (one per joint)")
+        return self
+
+
+SCHEMA = ZylonFile
+"""What robot.yaml may contain (validated by cdm_console.model.robot_file, quantities to SI)."""
+
+
+def run_length_s(hold_s: float, step_interval_s: float, last_interval_s: float, steps: int) -> float:
+    """Length of the random-step run: the hold, steps - 2 intervals, then the last two intervals."""
+    return hold_s + (steps - 2) * step_interval_s + 2 * last_interval_s
 
 
 def load_description(path: Path | None = None) -> ZylonDescription:
     """Parse and validate robot.yaml (default: the shipped one)."""
     path = path or ROBOT_DIR / "robot.yaml"
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    arm, cable, ctrl, exp = (data.get(k) or {} for k in ("arm", "cable", "controller", "experiment"))
-    n = len((arm.get("module_mass") or {}).get("value") or [])
-    if n < 1:
-        raise DescriptionError("arm.module_mass.value: expected one mass per module")
-    per_module = {
-        key: _positive(_quantity(arm, key, "arm", size=n), f"arm.{key}")
-        for key in ("module_mass", "module_com", "link_length", "pulley_radius", "cable_length")
-    }
-    inertia_model = (arm.get("inertia_model") or {}).get("value")
-    if inertia_model != "solid_cylinder":
-        raise DescriptionError(f"arm.inertia_model.value: expected 'solid_cylinder', got {inertia_model!r}")
-    mass, radius, length = per_module["module_mass"], per_module["pulley_radius"], per_module["link_length"]
+    data = validate(load_yaml(path), SCHEMA, path)
+    arm, cable, ctrl, exp = data["arm"], data["cable"], data["controller"], data["experiment"]
+    mass, radius, length = (np.array(arm[k]) for k in ("module_mass", "pulley_radius", "link_length"))
     geometry = ArmGeometry(
         mass_kg=mass,
-        com_m=per_module["module_com"],
+        com_m=np.array(arm["module_com"]),
         link_length_m=length,
         pulley_radius_m=radius,
-        cable_length_m=per_module["cable_length"],
+        cable_length_m=np.array(arm["cable_length"]),
         inertia_yy_kgm2=mass * (3.0 * radius**2 + length**2) / 12.0,
-        joint_limit_rad=_positive(_quantity(arm, "joint_limit", "arm"), "arm.joint_limit"),
-        gravity_m_s2=_positive(_quantity(arm, "gravity", "arm"), "arm.gravity"),
+        joint_limit_rad=arm["joint_limit"],
+        gravity_m_s2=arm["gravity"],
     )
+    keys = ("k1", "c2", "k3", "c3")
     return ZylonDescription(
         arm=geometry,
-        cable=_cable(cable, uncertainty=False),
-        cable_uncertainty=_cable(cable, uncertainty=True),
-        pretension_n=_positive(_quantity(cable, "pretension", "cable"), "cable.pretension"),
-        kp3_default=_positive(_quantity(ctrl, "kp3", "controller", size=n), "controller.kp3"),
-        kp4_default=_positive(_quantity(ctrl, "kp4", "controller", size=n), "controller.kp4"),
-        hold_s=_positive(_quantity(exp, "hold", "experiment"), "experiment.hold"),
-        step_interval_s=_positive(_quantity(exp, "step_interval", "experiment"), "experiment.step_interval"),
-        last_interval_s=_positive(_quantity(exp, "last_interval", "experiment"), "experiment.last_interval"),
-        steps=int(_positive(_quantity(exp, "steps", "experiment"), "experiment.steps")),
-        step_amplitude_rad=_positive(_quantity(exp, "step_amplitude", "experiment"), "experiment.step_amplitude"),
+        cable=CableParams(*(cable[k]["value"] for k in keys)),
+        cable_uncertainty=CableParams(*(cable[k]["uncertainty"] for k in keys)),
+        pretension_n=cable["pretension"],
+        kp3_default=np.array(ctrl["kp3"]),
+        kp4_default=np.array(ctrl["kp4"]),
+        hold_s=exp["hold"],
+        step_interval_s=exp["step_interval"],
+        last_interval_s=exp["last_interval"],
+        steps=int(exp["steps"]),
+        step_amplitude_rad=exp["step_amplitude"],
     )

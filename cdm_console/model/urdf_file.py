@@ -1,0 +1,43 @@
+"""Reading the URDF a robot file names: every failure is one line naming the robot file and the URDF.
+
+The XML is checked with Python's parser first, so a broken file is reported with its line and
+column here instead of by the URDF parser inside Pinocchio (which writes several lines to stderr).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import pinocchio as pin
+
+from cdm_console.model.robot_file import RobotFileError
+
+
+def read_urdf_model(urdf_path: Path, robot_file: Path, joints: tuple[str, ...] = (), **options: Any) -> pin.Model:
+    """The Pinocchio model of `urdf_path`, which must hold the named `joints`."""
+    where = f"{robot_file}: urdf: {urdf_path.name}"
+    try:
+        text = urdf_path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise RobotFileError(f"{where}: file not found") from None
+    except UnicodeDecodeError:
+        raise RobotFileError(f"{where}: not UTF-8 text") from None
+    except OSError as exc:
+        raise RobotFileError(f"{where}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        line, column = exc.position
+        raise RobotFileError(f"{where}: not valid XML at line {line}, column {column + 1}") from None
+    if root.tag != "robot" or not root.get("name"):
+        raise RobotFileError(f"{where}: expected a <robot name=...> element at the top, got <{root.tag}>")
+    try:
+        model = pin.buildModelFromXML(text, **options)
+    except ValueError as exc:
+        raise RobotFileError(f"{where}: not a valid URDF ({' '.join(str(exc).split())})") from None
+    missing = [name for name in joints if not model.existJointName(name)]
+    if missing:
+        raise RobotFileError(f"{where}: expected a joint named {missing[0]!r}")
+    return model
