@@ -50,6 +50,32 @@ class ParamError(ValueError):
 
 
 @dataclass(frozen=True)
+class Relation:
+    """A condition between declared parameters (e.g. T_min < T_max), declared once on a `Param`.
+
+    Every `ParamSet` holding all of `names` checks it whenever values are set: `--set`, sliders,
+    robot-file presets and studies alike.
+    """
+
+    names: tuple[str, ...]
+    holds: Callable[..., bool] = field(compare=False, repr=False)
+    """Called with the values (declared units) of `names`, in order."""
+    text: str = ""
+    """The condition in words, e.g. 'T_min < T_max'."""
+
+    def check(self, values: Mapping[str, Any], units: Mapping[str, str]) -> None:
+        """Raise `ParamError` naming the condition and the values when it does not hold."""
+        args = [values[name] for name in self.names]
+        if not self.holds(*args):
+            given = ", ".join(f"{name} = {_shown(values[name])} {units[name]}".rstrip() for name in self.names)
+            raise ParamError(f"{given}: expected {self.text}")
+
+
+def _shown(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+@dataclass(frozen=True)
 class Param:
     """One tunable quantity, declared once with its unit, default and allowed range."""
 
@@ -77,6 +103,8 @@ class Param:
     """Whether a change applies at the next control tick (False: on the next reset)."""
     validator: Callable[[str], None] | None = field(default=None, compare=False, repr=False)
     """Extra check of a free-text value; raises ParamError with the reason."""
+    relations: tuple[Relation, ...] = field(default=(), compare=False)
+    """Conditions between this parameter and others, checked by every ParamSet that holds them all."""
 
     def __post_init__(self) -> None:
         if self.unit not in UNIT_TO_SI:
@@ -188,8 +216,20 @@ class ParamSet:
             declarations[p.name] = p
         result = cls(declarations, {name: p.default for name, p in declarations.items()})
         for name, value in (overrides or {}).items():
-            result.set(name, value)
+            result.values[name] = result._validated(name, value)
+        result.check_relations(result.values)
         return result
+
+    def relations(self) -> list[Relation]:
+        """The relations whose parameters are all in this set."""
+        return [r for p in self.declarations.values() for r in p.relations
+                if all(name in self.declarations for name in r.names)]
+
+    def check_relations(self, values: Mapping[str, Any]) -> None:
+        """Raise `ParamError` for the first relation `values` break."""
+        units = {name: p.unit for name, p in self.declarations.items()}
+        for relation in self.relations():
+            relation.check(values, units)
 
     def __contains__(self, name: object) -> bool:
         return name in self.declarations
@@ -210,8 +250,16 @@ class ParamSet:
             known = ", ".join(sorted(self.declarations))
             raise ParamError(f"unknown parameter {name!r}; known: {known}") from None
 
-    def checked(self, name: str, value: Any) -> Any:
-        """The value `set` would store (text is parsed for numbers and flags); stores nothing."""
+    def checked(self, name: str, value: Any, pending: Mapping[str, Any] | None = None) -> Any:
+        """The value `set` would store (text is parsed for numbers and flags); stores nothing.
+
+        Relations are checked with the current values, changes still `pending`, and this one.
+        """
+        stored = self._validated(name, value)
+        self.check_relations({**self.values, **(pending or {}), name: stored})
+        return stored
+
+    def _validated(self, name: str, value: Any) -> Any:
         decl = self.declaration(name)
         if isinstance(value, str) and decl.kind not in ("choice", "text"):
             return decl.parse(value)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cdm_console.params import Param, ParamError, ParamSet
+from cdm_console.params import Param, ParamError, ParamSet, Relation
 
 TRAJECTORY_TYPES = ("cosine_ramp", "sine", "steps", "hold", "waypoints")
 
@@ -40,9 +40,29 @@ def _check_waypoints(text: str) -> None:
     parse_waypoints(text)
 
 
+#: The reference stays within this angle of zero (the range of `offset_deg`).
+REACH_LIMIT_DEG = 80.0
+
+
+def reference_reach_deg(kind: str, offset: float, amplitude: float, step: float, n_steps: int) -> float:
+    """Largest |theta_d| (deg) a cosine ramp, sine or step reference reaches (hold and waypoints: the offset)."""
+    if kind == "cosine_ramp":
+        return max(abs(offset), abs(offset + 2.0 * amplitude))
+    if kind == "sine":
+        return abs(offset) + abs(amplitude)
+    if kind == "steps":
+        return max(abs(offset), abs(offset + n_steps * step))
+    return abs(offset)
+
+
+REACH = Relation(("trajectory", "offset_deg", "amplitude_deg", "step_deg", "n_steps"),
+                 lambda *values: reference_reach_deg(*values) <= REACH_LIMIT_DEG,
+                 f"the reference within ±{REACH_LIMIT_DEG:g} deg (cosine ramp: offset + 2 amplitude; "
+                 "sine: |offset| + |amplitude|; steps: offset + n_steps step)")
+
 TRAJECTORY_PARAMS: tuple[Param, ...] = (
     Param("trajectory", "cosine_ramp", choices=TRAJECTORY_TYPES, group="trajectory",
-          description="Reference type"),
+          description="Reference type", relations=(REACH,)),
     Param("offset_deg", 15.0, "deg", -80.0, 80.0, 0.5, "Angle at t = 0 (cosine ramp, sine, steps, hold)",
           group="trajectory"),
     Param("amplitude_deg", 22.5, "deg", -45.0, 45.0, 0.5,

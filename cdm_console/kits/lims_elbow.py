@@ -169,9 +169,7 @@ class LimsKit:
         calibration: str = "none",
     ) -> LimsSimulation:
         """A run ready to step."""
-        params = ParamSet.of(self.declared_params(experiment, controller))
-        for name, value in (overrides or {}).items():
-            params.set(name, value)
+        params = ParamSet.of(self.declared_params(experiment, controller), overrides)
         factory = CONTROLLERS[controller][0]
         return LimsSimulation(
             self.description, factory, controller, experiment, params,

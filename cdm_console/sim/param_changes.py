@@ -22,7 +22,7 @@ class ParamChanges:
 
     def request(self, name: str, value: Any) -> Any:
         """Validate `value` now (ParamError naming the range) and queue it; returns the stored value."""
-        stored = self.params.checked(name, value)
+        stored = self.params.checked(name, value, pending=dict(self._waiting))
         self._waiting.append((name, stored))
         return stored
 

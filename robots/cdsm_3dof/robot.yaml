@@ -83,6 +83,8 @@ rates:
 tensions:
   t_min: {value: 100, unit: N, source: "assumption: lower bound of the distribution; 20 N let the start transient slacken cables (tracking error of the ball-screw loop)"}
   t_max: {value: 1500, unit: N, source: "assumption: upper bound (ball-screw force at 1 N·m motor torque)"}
+  alarm_margin: {value: 75, unit: N, source: "assumption: safe envelope; the tension loop keeps every cable within 51 N of [t_min, t_max] in the three default runs, so a cable more than 75 N outside raises an alarm"}
+  runaway_factor: {value: 2, unit: "-", source: "assumption: a cable above twice T_max has run away (beyond what the ball screw can hold); the run stops as diverged"}
 
 # The plant's attachment points differ from the nominal ones by a seeded random offset: the
 # kinematic uncertainty eta of eq. (31) that the robust terms must absorb.

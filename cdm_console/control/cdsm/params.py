@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from cdm_console.model.cdsm.description import CdsmDescription
-from cdm_console.params import Param, require_choice
+from cdm_console.params import Param, Relation, require_choice
 
 CONTROLLERS = ("theorem1", "theorem2", "pid")
 
@@ -82,7 +82,8 @@ def run_params(desc: CdsmDescription) -> list[Param]:
     """Tension bounds, path timing, initial error and plant knobs (defaults from robot.yaml)."""
     p = desc.path
     return [
-        Param("T_min", desc.t_min, "N", 1, 500, 1, "lower tension bound of the distribution", "distribution"),
+        Param("T_min", desc.t_min, "N", 1, 500, 1, "lower tension bound of the distribution", "distribution",
+              relations=(Relation(("T_min", "T_max"), lambda low, high: low < high, "T_min < T_max"),)),
         Param("T_max", desc.t_max, "N", 100, 5000, 10, "upper tension bound of the distribution", "distribution"),
         Param("arc_duration", p["arc_duration"], "s", 1, 20, 0.1, "duration of the arc P0P1", "trajectory",
               live=False),

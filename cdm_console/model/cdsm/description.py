@@ -66,6 +66,8 @@ class CdsmDescription:
     plant_step_s: float
     t_min: float
     t_max: float
+    tension_alarm_margin: float
+    tension_runaway_factor: float
     routing_error_m: float
     routing_error_seed: int
     path: dict[str, float]
@@ -195,11 +197,17 @@ class Tensions(Section):
 
     t_min: Annotated[float, Quantity("force")]
     t_max: Annotated[float, Quantity("force")]
+    alarm_margin: Annotated[float, Quantity("force", nonnegative=True)] = Field(
+        description="a cable this far outside [T_min, T_max] raises an alarm")
+    runaway_factor: Annotated[float, Quantity("ratio", maximum=100.0)] = Field(
+        description="a cable above runaway_factor x T_max stops the run as diverged")
 
     @model_validator(mode="after")
     def _ordered(self) -> Tensions:
         if not self.t_min < self.t_max:
             raise relation("t_min", "expected below tensions.t_max (T_min < T_max)")
+        if self.runaway_factor <= 1.0:
+            raise relation("runaway_factor", f"expected above 1 (a stop above T_max), got {self.runaway_factor:g}")
         return self
 
 
@@ -334,6 +342,8 @@ def load_description(path: Path = ROBOT_DIR / "robot.yaml") -> CdsmDescription:
         plant_step_s=data["rates"]["plant_step"],
         t_min=data["tensions"]["t_min"],
         t_max=data["tensions"]["t_max"],
+        tension_alarm_margin=data["tensions"]["alarm_margin"],
+        tension_runaway_factor=data["tensions"]["runaway_factor"],
         routing_error_m=data["plant_truth"]["routing_error"],
         routing_error_seed=int(data["plant_truth"]["routing_error_seed"]),
         path=data["path"],

@@ -172,9 +172,24 @@ class CdsmSimulation:
         eta = mu - truth_j @ dist.tensions
         self._record(mu, dist.tensions, tension_m, torque, friction_err, float(np.linalg.norm(eta)),
                      q_m, dist.feasible)
-        if not (np.isfinite(s.q).all() and np.abs(s.v).max() < 100.0):
+        self._check_health()
+
+    def _check_health(self) -> None:
+        """Stop with the reason when the state is not finite, a joint runs away or a cable tension does."""
+        s, tension = self.plant.state, self.plant.tension
+        limit = self.desc.tension_runaway_factor * self.params["T_max"]
+        reason = ""
+        if not (np.isfinite(s.q).all() and np.isfinite(s.v).all() and np.isfinite(tension).all()):
+            reason = "state is not finite"
+        elif np.abs(s.v).max() >= 100.0:
+            reason = f"joint speed {np.abs(s.v).max():.0f} rad/s"
+        elif tension.max() > limit:
+            reason = (f"cable{int(np.argmax(tension)) + 1} tension {tension.max():.0f} N above "
+                      f"{self.desc.tension_runaway_factor:g} x T_max = {limit:.0f} N")
+        if reason:
             self.health.ok = False
-            self.health.reason = f"diverged at t = {self.t:.3f} s (joint speed or NaN)"
+            self.health.reason = f"diverged at t = {self.t:.3f} s: {reason}"
+            self.health.events.append(self.health.reason)
 
     def _read_joints(self) -> np.ndarray:
         return np.round(self.plant.state.q / self._joint_quantum) * self._joint_quantum
@@ -226,7 +241,7 @@ class CdsmSimulation:
         )
         tip = self.desc.arm.tip_pose(s.q)
         ref = self._reference(self.t)
-        alarms = tuple(f"cable{i + 1} slack" for i in range(6) if self.plant.tension[i] <= 0.0)
+        alarms = self._tension_alarms(t_min, t_max)
         segment_min = float((np.repeat(self.plant.tension, 5) * cables.ratios).min())
         gauges = [GaugeView("min segment tension", segment_min, 0.0, t_max, "N")]
         if self.controller_name == "theorem2":  # (24) with 1/2 < alpha <= 1 holds for any K_D > 0
@@ -236,6 +251,19 @@ class CdsmSimulation:
             cables=views, signals=self._signals(), tip_world_m=_world(tip[:2]), alarms=alarms,
             gauges=tuple(gauges), paths=self._paths(),
             ghost_joint_angles_rad={n: float(v) for n, v in zip(JOINT_NAMES, ref.q, strict=True)})
+
+    def _tension_alarms(self, t_min: float, t_max: float) -> tuple[str, ...]:
+        """Slack cables, and cables outside the safe envelope [T_min - margin, T_max + margin]."""
+        margin, alarms = self.desc.tension_alarm_margin, []
+        for i, tension in enumerate(self.plant.tension):
+            if tension <= 0.0:
+                alarms.append(f"cable{i + 1} slack")
+            elif not t_min - margin <= tension <= t_max + margin:
+                alarms.append(f"cable{i + 1} tension {tension:.0f} N outside [T_min, T_max] = "
+                              f"[{t_min:g}, {t_max:g}] N by more than {margin:g} N")
+        if not self.health.ok:
+            alarms.append(self.health.reason)
+        return tuple(alarms)
 
     def _paths(self) -> tuple[PathView, ...]:
         """The planned end-effector path (the whole run) and the path the plug actually took so far."""

@@ -9,11 +9,15 @@ from __future__ import annotations
 
 from cdm_console.control.zylon.gains import gains_46
 from cdm_console.model.zylon.cable import CablePairs
-from cdm_console.model.zylon.description import ZylonDescription
-from cdm_console.params import Param
+from cdm_console.model.zylon.description import MAX_RUN_S, ZylonDescription, run_length_s
+from cdm_console.params import Param, Relation
 
 #: Control tick (s): reference, N_x, Lyapunov monitor and recording; the law acts continuously.
 TICK_S = 0.01
+RUN_LENGTH = Relation(("hold_s", "step_interval_s", "last_interval_s", "steps"),
+                      lambda hold, step, last, steps: run_length_s(hold, step, last, steps) <= MAX_RUN_S,
+                      f"hold_s + (steps - 2) step_interval_s + 2 last_interval_s <= {MAX_RUN_S:g} s")
+"""The run's length is bounded: the recording keeps one row per tick."""
 
 
 def gain_params(desc: ZylonDescription) -> list[Param]:
@@ -43,7 +47,8 @@ def experiment_params(desc: ZylonDescription) -> list[Param]:
     return [
         Param("seed", 1, "", 0, 2**31 - 1, 1, "Seed of the initial configuration and the steps", group="experiment",
               integer=True),
-        Param("hold_s", desc.hold_s, "s", 0.1, 600.0, 1.0, "Hold of the initial configuration", group="experiment"),
+        Param("hold_s", desc.hold_s, "s", 0.1, 600.0, 1.0, "Hold of the initial configuration", group="experiment",
+              relations=(RUN_LENGTH,)),
         Param("step_interval_s", desc.step_interval_s, "s", 0.1, 600.0, 1.0, "Length of the first step intervals",
               group="experiment"),
         Param("last_interval_s", desc.last_interval_s, "s", 0.1, 600.0, 1.0, "Length of the last two intervals",
