@@ -93,13 +93,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     overrides = parse_assignments(args.assignments)
     sim = kit.build(experiment, controller, overrides=overrides, calibration=args.calibration)
     writer = None
-    if args.save:
+    if args.save is not None:
         from cdm_console.sessions.writer import SessionWriter
 
         writer = SessionWriter.open(sim, args.save, force=args.force)
     wall = run_to_end(sim, on_tick=writer.update if writer else None)
     if writer is not None:
         writer.close(complete=True, ended_by="end" if sim.health.ok else "diverged")
+        if writer.discarded:
+            print(f"cdm-console: session {args.save!r} discarded: the run recorded no rows", file=sys.stderr)
     result = {
         "robot": sim.robot,
         "experiment": experiment,

@@ -12,7 +12,6 @@ operator rolled back since.
 from __future__ import annotations
 
 import os
-import re
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -26,23 +25,22 @@ import yaml
 from cdm_console.calibration.fkin_fit import CalibrationError
 from cdm_console.calibration.table import CalibratedKinematics
 from cdm_console.model.lims.cables import FkinModel
-from cdm_console.sessions.store import sessions_root
+from cdm_console.sessions.store import is_safe_name, sessions_root
 
 SUMMARY_FILE = "calibration.yaml"
 DATA_FILE = "data.npz"
 ACTIVE_FILE = "active.yaml"
-_ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$")
 
 
 def robot_dir(robot: str, root: str | Path | None = None) -> Path:
     """Where the robot's calibrations live."""
-    if not _ID_RE.match(robot):
+    if not is_safe_name(robot):
         raise CalibrationError(f"invalid robot name {robot!r}")
     return sessions_root(root) / "calibrations" / robot
 
 
 def _checked_id(calibration_id: str) -> str:
-    if not _ID_RE.match(calibration_id) or ".." in calibration_id:
+    if not is_safe_name(calibration_id):
         raise CalibrationError(f"invalid calibration id {calibration_id!r}")
     return calibration_id
 

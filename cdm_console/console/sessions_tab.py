@@ -154,7 +154,7 @@ class SessionsTab:
     def _set_overlay(self) -> None:
         name = self.overlay_choice.value
         with self._lock:
-            self.overlay = None if name == NONE else load_session(name, self._root)
+            self.overlay = None if name == NONE else load_session(name, self._root).require_rows("overlay")
             self._show_charts()
 
     def _download(self, fmt: str, client: viser.ClientHandle | None) -> None:
@@ -184,6 +184,9 @@ class SessionsTab:
                 sim = self._runtime.sim
                 if sim is None:
                     raise SessionError("no run to record")
+                idle = self._not_advancing()
+                if idle:
+                    raise SessionError(f"not recording: {idle}")
                 name = name or default_name(sim.robot, sim.experiment_name)
                 self.writer = SessionWriter.open(sim, name, root=self._root, force=force)
             self._record_wall = time.monotonic()
@@ -202,10 +205,24 @@ class SessionsTab:
                 path = writer.close(complete=True, ended_by=ended_by)
             self.record.label = "Record"
             self.record.icon = viser.Icon.PLAYER_RECORD
+            if writer.discarded:
+                self.record_status.content = f"Discarded **{path.name}**: it recorded no rows (ended by {ended_by})."
+                self._report(f"⚠ Session **{path.name}** discarded: the run did not advance while recording")
+                self.refresh_list()
+                return None
             self.record_status.content = f"Saved **{path.name}** ({writer.elapsed_s:.2f} s, ended by {ended_by})."
             self._report(f"Saved session **{path.name}**")
             self.refresh_list(select=path.name)
             return path
+
+    def _not_advancing(self) -> str:
+        """Why the live run cannot advance without a reset ('' when it can); call with the runtime's lock."""
+        runtime = self._runtime
+        if runtime.fault:
+            return f"the run stopped ({runtime.fault}); press Reset first"
+        if runtime.finished:
+            return "the run has finished; press Reset or Play to start it over first"
+        return ""  # a paused run may be recorded from its next Play; if it never advances, it is discarded
 
     def _feed_recording(self) -> None:
         """Hand the rows produced since the last frame to the writer; end it if the run was replaced."""

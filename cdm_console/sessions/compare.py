@@ -52,6 +52,7 @@ def _differing(a: dict[str, Any], b: dict[str, Any], keys: list[str] | tuple[str
 
 def compare(a: Session, b: Session) -> Comparison:
     """Everything that differs between a and b."""
+    a, b = a.require_rows("compare"), b.require_rows("compare")
     param_names = list(dict.fromkeys([*a.params, *b.params]))
     metrics_a, metrics_b = a.meta.get("metrics") or {}, b.meta.get("metrics") or {}
     metric_names = list(dict.fromkeys([*metrics_a, *metrics_b]))

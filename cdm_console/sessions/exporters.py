@@ -21,4 +21,4 @@ def export(session: Session, fmt: str, out: Path, *, t_from: float | None = None
         exporter = EXPORTERS[fmt]
     except KeyError:
         raise ValueError(f"unknown export format {fmt!r}; choose one of {', '.join(EXPORTERS)}") from None
-    return exporter(session, out, t_from=t_from, t_to=t_to)
+    return exporter(session.require_rows("export"), out, t_from=t_from, t_to=t_to)

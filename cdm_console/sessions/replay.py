@@ -20,9 +20,7 @@ class Replay:
     """A playback position in one session, with play/pause and a speed factor."""
 
     def __init__(self, session: Session) -> None:
-        if not len(session.t):
-            raise ValueError(f"session {session.name!r} holds no recorded rows")
-        self.session = session
+        self.session = session.require_rows("replay")
         self.t_start = float(session.t[0])
         self.t_end = float(session.t[-1])
         self.t = self.t_start

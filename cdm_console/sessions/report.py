@@ -81,6 +81,7 @@ def write_report(sessions: list[Session], out_dir: Path) -> Path:
     """Write `index.html` and its figures for `sessions` into `out_dir`; returns the page's path."""
     if not sessions:
         raise ValueError("a report needs at least one session")
+    sessions = [s.require_rows("report") for s in sessions]
     out_dir.mkdir(parents=True, exist_ok=True)
     figures = []
     for fig in draw_paper_figures(sessions, out_dir):

@@ -15,7 +15,7 @@ import numpy as np
 
 from cdm_console.sessions.format import ROW_PREFIX, chunk_paths, read_yaml
 from cdm_console.sessions.frames import Frames, concat_frames
-from cdm_console.sessions.store import META_FILE, existing_session_dir, session_names
+from cdm_console.sessions.store import META_FILE, SessionError, existing_session_dir, session_names
 from cdm_console.sessions.units import column_unit
 
 #: The kinds of recorded columns, in the order exports list them.
@@ -65,6 +65,12 @@ class Session:
         return [
             c for c in self.param_changes if (t_from is None or c["t"] >= t_from) and (t_to is None or c["t"] <= t_to)
         ]
+
+    def require_rows(self, action: str) -> Session:
+        """This session, or a `SessionError` saying there is nothing to `action` (a session with no rows)."""
+        if not len(self.t):
+            raise SessionError(f"session {self.name!r} holds no recorded rows; nothing to {action}")
+        return self
 
     def unit(self, column: str) -> str:
         """Unit of a recorded column (as the simulation declared it, else from its name)."""

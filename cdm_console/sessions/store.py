@@ -21,7 +21,13 @@ META_FILE = "session.yaml"
 #: Names under the root that belong to other features (calibrations live in sessions/calibrations/).
 RESERVED_NAMES = frozenset({"calibrations"})
 
-_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$")
+_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
+
+
+def is_safe_name(name: object) -> bool:
+    """Whether `name` is 1-64 letters, digits, '.', '_' or '-' from a letter or digit, no '..': the whole
+    of it (a full match: a trailing newline or any other character fails)."""
+    return isinstance(name, str) and _NAME_RE.fullmatch(name) is not None and ".." not in name
 
 
 class SessionError(ValueError):
@@ -38,7 +44,7 @@ def sessions_root(root: str | Path | None = None) -> Path:
 
 def validate_name(name: str) -> str:
     """Return `name` if it is a safe session name, else raise `SessionError` saying what is allowed."""
-    if not _NAME_RE.match(name) or ".." in name:
+    if not is_safe_name(name):
         raise SessionError(
             f"invalid session name {name!r}: use 1-64 letters, digits, '.', '_' or '-', "
             "starting with a letter or digit (no '/', no '..')"

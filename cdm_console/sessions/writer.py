@@ -51,6 +51,8 @@ class SessionWriter:
         self.flush_interval_s = flush_interval_s
         self.frame_interval_s = frame_interval_s
         self.closed = False
+        self.discarded = False
+        """Set by `close` when nothing was recorded: the session folder is removed, not kept empty."""
         self._row_next = len(sim.record(0).get("t", ()))  # the next sim row to take
         self._rows_written = 0
         self._pending: list[dict[str, np.ndarray]] = []
@@ -181,9 +183,15 @@ class SessionWriter:
         self._pending = []
 
     def close(self, complete: bool = True, *, ended_by: str = "close") -> Path:
-        """Take the last rows, write them and finish the metadata; returns the session folder."""
+        """Take the last rows, write them and finish the metadata; returns the session folder.
+
+        A session that recorded no row is removed instead (`discarded`): an empty session is not a record.
+        """
         if not self.closed:
             self._finish(complete, ended_by if self._take() else "reset")
+            if self._rows_written == 0:
+                shutil.rmtree(self.path, ignore_errors=True)
+                self.discarded = True
         return self.path
 
     def _finish(self, complete: bool, ended_by: str) -> None:

@@ -11,7 +11,8 @@ from cdm_console.sessions.units import column_unit
 
 
 @pytest.mark.parametrize(
-    "name", ["../evil", "a/b", "/abs", "..", ".hidden", "", "a" * 65, "x\\y", "sp ace", "calibrations", "a..b"]
+    "name", ["../evil", "a/b", "/abs", "..", ".hidden", "", "a" * 65, "x\\y", "sp ace", "calibrations", "a..b",
+             "calibrations\n", "ok\n", "ok\r", "ok\x00"]
 )
 def test_bad_names_are_refused(name: str) -> None:
     with pytest.raises(SessionError, match="invalid session name"):

@@ -127,7 +127,9 @@ def test_existing_name_needs_force(recorded, root: Path) -> None:
     recorded_again = FakeSim(0.1)
     writer = SessionWriter.open(recorded_again, "run1", root=root, force=True)
     writer.close()
-    assert len(load_session("run1", root).t) == 0
+    assert writer.discarded  # it recorded no row: not kept as an empty "complete" session
+    with pytest.raises(SessionError, match="no session named 'run1'"):
+        load_session("run1", root)
 
 
 def test_force_never_removes_a_folder_that_is_not_a_session(root: Path) -> None:
