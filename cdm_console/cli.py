@@ -17,6 +17,7 @@ from typing import Any
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import get_kit, robot_names
+from cdm_console.sessions.leftovers import clean_leftovers
 from cdm_console.sim.runner import run_to_end
 
 #: Modules that add a sub-command through `register(subparsers)`.
@@ -187,6 +188,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
     try:
+        note = clean_leftovers()
+        if note:
+            print(f"cdm-console: {note}", file=sys.stderr)
         return args.func(args)
     except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:
         print(f"cdm-console: error: {exc}", file=sys.stderr)

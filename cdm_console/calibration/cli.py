@@ -167,7 +167,9 @@ def _print_summary(result: dict[str, Any]) -> None:
 def cmd_list(args: argparse.Namespace) -> int:
     """Every saved calibration, oldest first."""
     active = store.active_id(args.robot)
-    rows = [{"id": c.id, "active": c.id == active, "procedure": c.summary.get("procedure"),
+    never = store.never_activated(args.robot)
+    rows = [{"id": c.id, "active": c.id == active, "never_activated": c.id in never,
+             "procedure": c.summary.get("procedure"),
              "parent": c.summary.get("parent"), "created_utc": c.summary.get("created_utc"),
              "offset_mm": c.summary.get("offset_mm"),
              "fkin_max_error_mm": (c.summary.get("simulation_truth") or {}).get("fkin_max_error_mm")}
@@ -180,7 +182,10 @@ def cmd_list(args: argparse.Namespace) -> int:
     for row in rows:
         print(f"{'*' if row['active'] else ' '} {row['id']:34s} {row['procedure']:12s} "
               f"offset {row['offset_mm']:+.4f} mm  sim-truth error {row['fkin_max_error_mm']} mm  "
-              f"parent {row['parent']}")
+              f"parent {row['parent']}{'  (saved, never activated)' if row['never_activated'] else ''}")
+    for calibration_id in never:
+        print(f"note: {calibration_id} was saved but never activated (the save was interrupted); "
+              f"`cdm-console calibrate activate {calibration_id}` makes controllers use it")
     return 0
 
 

@@ -132,6 +132,13 @@ def _write_active(robot: str, state: dict[str, Any], root: str | Path | None) ->
     os.replace(tmp, base / ACTIVE_FILE)
 
 
+def never_activated(robot: str, *, root: str | Path | None = None) -> list[str]:
+    """Saved calibrations that were never made active: `save` was interrupted between its rename and
+    the activation (controllers do not use them until `activate`)."""
+    history = set(_read_active(robot, root)["history"])
+    return [c.id for c in list_calibrations(robot, root=root) if c.id not in history]
+
+
 def active_id(robot: str, *, root: str | Path | None = None) -> str | None:
     """The id controllers get for `latest`, or None before the first calibration."""
     return _read_active(robot, root)["active"]

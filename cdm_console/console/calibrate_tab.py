@@ -277,8 +277,11 @@ class CalibrateTab:
         with self._runtime.lock:
             if self._runtime.sim is not None:
                 live = str(self._runtime.sim.metadata().get("calibration"))
+        never = store.never_activated(KIT.name, root=self._root)
+        warning = "".join(f"  \n⚠ `{c}` was saved but never activated (the save was interrupted): activate it "
+                          "to use it" for c in never)
         self.active_md.content = (f"**Active calibration:** `{active or 'none saved'}` · the live run's controller "
-                                  f"uses: `{live}`")
+                                  f"uses: `{live}`{warning}")
         self._show_saved()
 
     def _show_saved(self) -> None:

@@ -2,8 +2,11 @@
 
 Call `update()` every tick or every few ticks. Every 20 ms of sim time it takes the rows recorded
 since its last take (`sim.record(start)`) and a rendered frame (`sim.snapshot()`); whenever half a
-second of sim time or of wall time has gathered it writes them as a chunk, so a killed process
-loses at most the last half second. On other ticks it only reads `sim.t`. A reset of the run
+second of sim time or of wall time has gathered it takes the rows up to now and writes them as a
+chunk. A killed process therefore loses less than 0.5 s plus the sim time between two `update()`
+calls (one control tick for `run --save`, which updates every tick; one rendered frame's worth in
+the console): the flush happens at the first update at least 0.5 s after the last one, and each
+chunk ends at the row of its update. On other ticks it only reads `sim.t`. A reset of the run
 (time going back, or the record no longer holding the last row taken) ends the session.
 `close()` takes and writes the rest and marks the session complete.
 """
@@ -130,13 +133,16 @@ class SessionWriter:
             self._finish(True, "reset")
             return
         self.t_seen = t
-        if t - self._last_take_t >= self.frame_interval_s - 1e-12:
+        frame_due = t - self._last_take_t >= self.frame_interval_s - 1e-12
+        flush_due = (t - self._last_flush_t >= self.flush_interval_s
+                     or time.monotonic() - self._last_flush_wall >= self.flush_interval_s)
+        if frame_due or flush_due:  # a chunk holds every row up to now, not only up to the last frame
             if not self._take():
                 self._finish(True, "reset")
                 return
-            self._frames.append(self.sim.snapshot())
-        due_sim = t - self._last_flush_t >= self.flush_interval_s
-        if due_sim or time.monotonic() - self._last_flush_wall >= self.flush_interval_s:
+            if frame_due:
+                self._frames.append(self.sim.snapshot())
+        if flush_due:
             self.flush()
 
     def _take(self) -> bool:

@@ -66,3 +66,19 @@ def test_refusals_name_the_problem(root: Path) -> None:
         store.resolve(ROBOT, "nope")
     with pytest.raises(CalibrationError, match="invalid calibration id"):
         store.load(ROBOT, "../escape")
+
+
+def test_a_save_killed_before_activation_is_reported(root: Path, monkeypatch: pytest.MonkeyPatch,
+                                                     capsys: pytest.CaptureFixture[str]) -> None:
+    first = save("fkin")
+    with monkeypatch.context() as patch:
+        patch.setattr(store, "set_active", lambda *a, **k: None)  # the kill: renamed, never activated
+        second = save("zero-offset", 1e-3)
+    assert store.active_id(ROBOT) == first.id and store.never_activated(ROBOT) == [second.id]
+    from cdm_console.cli import main
+
+    assert main(["calibrate", "list", "--robot", ROBOT]) == 0
+    out = capsys.readouterr().out
+    assert f"{second.id} was saved but never activated" in out and "(saved, never activated)" in out
+    store.set_active(ROBOT, second.id)
+    assert store.never_activated(ROBOT) == []

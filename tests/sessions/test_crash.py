@@ -45,8 +45,9 @@ def test_killed_fake_recorder_loses_at_most_half_a_second(root: Path) -> None:
     assert listed.name == "killed" and not listed.complete
     session = load_session("killed", root)
     assert not session.complete and session.warnings == [] and session.meta["metrics"] is None
-    # Chunks are written every 0.5 s of sim time: what reached the disk ends at most 0.5 s before the kill.
-    assert session.t[-1] >= reached - 0.5 - 0.02
+    # A chunk is written at the first update() 0.5 s after the last and holds every row up to it: what
+    # reached the disk ends less than 0.5 s plus one update's spacing (10 ticks here) before the kill.
+    assert session.t[-1] > reached - 0.5 - 10 * session.meta["control_dt"]
     sim = FakeSim(duration_s=1e9)  # what was saved is exactly what the deterministic simulation produced
     for _ in range(len(session.t)):
         sim.step()
