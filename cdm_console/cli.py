@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -20,6 +21,8 @@ from cdm_console.registry import get_kit, robot_names
 from cdm_console.sessions.leftovers import clean_leftovers
 from cdm_console.sim.runner import run_to_end
 
+#: Environment variable that lets an unexpected error show its traceback (for bug reports).
+DEBUG_ENV = "CDM_CONSOLE_DEBUG"
 #: Modules that add a sub-command through `register(subparsers)`.
 PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
 
@@ -195,6 +198,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:
         print(f"cdm-console: error: {exc}", file=sys.stderr)
         return 2
+    except Exception as exc:  # a bug, not a refusal: still one line, the traceback on request
+        if os.environ.get(DEBUG_ENV):
+            raise
+        text = " ".join(str(exc).split())[:300]
+        print(f"cdm-console: internal error ({type(exc).__name__}: {text}); set {DEBUG_ENV}=1 for the traceback",
+              file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

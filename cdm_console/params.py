@@ -8,6 +8,7 @@ message naming the parameter and its range, and converts values from the declare
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -69,6 +70,20 @@ class Relation:
         if not self.holds(*args):
             given = ", ".join(f"{name} = {_shown(values[name])} {units[name]}".rstrip() for name in self.names)
             raise ParamError(f"{given}: expected {self.text}")
+
+
+#: Numbers as written on a command line or in a form: digits, one point, an exponent; no '1_0', no '0x10'
+#: (Python's int() and float() accept both). 'inf' and 'nan' pass here and are refused as not finite.
+_FLOAT_TEXT = re.compile(r"[-+]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|inf|infinity|nan)", re.IGNORECASE)
+_INT_TEXT = re.compile(r"[-+]?\d+")
+
+
+def _plain_number(text: str, pattern: re.Pattern[str]) -> str:
+    """`text` stripped, if it is a plain number; else ValueError."""
+    text = text.strip()
+    if not pattern.fullmatch(text) or not text.isascii():
+        raise ValueError(text)
+    return text
 
 
 def _shown(value: Any) -> str:
@@ -144,9 +159,9 @@ class Param:
             elif kind in ("choice", "text"):
                 value = text.strip()
             elif kind == "int":
-                value = int(text)
+                value = int(_plain_number(text, _INT_TEXT))
             else:
-                value = float(text)
+                value = float(_plain_number(text, _FLOAT_TEXT))
         except ValueError:
             raise ParamError(f"{self.name}: {text!r} is not a valid {kind}; expected {self.range_text()}") from None
         return self.validate(value)
