@@ -298,6 +298,14 @@ class ParamSet:
         return dict(self.values)
 
 
+def file_param(field: str, *args: Any, **kwargs: Any) -> Param:
+    """A `Param` whose default is the robot file's `field`: a default out of range is that field's error."""
+    try:
+        return Param(*args, **kwargs)
+    except ParamError as exc:
+        raise ParamError(f"{field}: {exc}") from None
+
+
 def parse_assignments(assignments: Iterable[str]) -> dict[str, str]:
     """Split `NAME=VALUE` strings from the command line; raise `ParamError` on a malformed one."""
     result: dict[str, str] = {}

@@ -6,7 +6,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from cdm_console.control.cdsm.params import CONTROLLERS, declared
+from cdm_console.control.cdsm.params import CONTROLLERS, declared, run_params
 from cdm_console.model.cdsm.description import CdsmDescription, load_description
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, require_choice
@@ -39,6 +39,10 @@ class CdsmKit:
     def description(self) -> CdsmDescription:
         """The validated robot file; each preset is checked against its controller's declarations."""
         description = load_description(self.robot_file)
+        try:
+            run_params(description)
+        except ParamError as exc:
+            raise RobotFileError(f"{self.robot_file}: {exc}") from None
         for controller in CONTROLLERS:
             try:
                 names = {p.name for p in declared(description, controller)}

@@ -25,7 +25,9 @@ from pydantic_core import PydanticCustomError, core_schema
 
 from cdm_console.params import UNIT_TO_SI
 
-#: Units accepted for each physical dimension (the first is the SI unit).
+#: Units accepted for each physical dimension (the first is the SI unit), and the largest magnitude a
+#: robot file may give it, in SI: a sanity bound far above any cable-driven robot, so that 1e300 is
+#: refused as the typo it is instead of overflowing the plant.
 DIMENSIONS: dict[str, tuple[str, ...]] = {
     "length": ("m", "mm"),
     "mass": ("kg",),
@@ -48,6 +50,12 @@ DIMENSIONS: dict[str, tuple[str, ...]] = {
     "strain_stiffness": ("N",),
     "strain_damping": ("N·s",),
     "gain_per_rad": ("m/(s·rad)",),
+}
+MAGNITUDE_LIMITS: dict[str, float] = {
+    "length": 100.0, "mass": 1e4, "inertia": 1e4, "stiffness": 1e10, "force": 1e7, "torque": 1e6,
+    "angle": 100.0, "angular_rate": 1e4, "rot_damping": 1e7, "rot_stiffness": 1e9, "time": 1e5,
+    "frequency": 1e7, "ratio": 1e7, "count": 1e12, "lead": 1.0, "speed": 1e3, "lin_damping": 1e9,
+    "acceleration": 1e3, "strain_stiffness": 1e13, "strain_damping": 1e14, "gain_per_rad": 1e4,
 }
 
 #: Largest file read (a robot file is a few kB; anything far bigger is not one).
@@ -88,12 +96,20 @@ class Quantity:
         """Units this field may be written in."""
         return DIMENSIONS[self.dimension]
 
+    @property
+    def limit(self) -> float:
+        """Largest allowed value (SI): `maximum`, else the dimension's sanity bound."""
+        return self.maximum if self.maximum is not None else MAGNITUDE_LIMITS[self.dimension]
+
+    @property
+    def signed(self) -> bool:
+        """Whether negative values are allowed (then down to -limit)."""
+        return not (self.positive or self.nonnegative)
+
     def range_text(self) -> str:
-        """The allowed range in words, e.g. '> 0' or '>= 0 and <= 1e+05 Hz'."""
-        parts = [">= 0"] if self.nonnegative else ([" > 0"] if self.positive else [])
-        if self.maximum is not None:
-            parts.append(f"<= {self.maximum:g} {self.units[0]}")
-        return " and ".join(p.strip() for p in parts) or "any finite value"
+        """The allowed range in words (SI), e.g. '> 0 and <= 100 m' or '>= -100 and <= 100 m'."""
+        low = f">= {-self.limit:g}" if self.signed else (">= 0" if self.nonnegative else "> 0")
+        return f"{low} and <= {self.limit:g} {self.units[0]}"
 
     def expectation(self) -> str:
         """What a valid entry looks like, for messages and the reference."""
@@ -135,14 +151,14 @@ class Quantity:
         if isinstance(number, bool) or not isinstance(number, (int, float)) or not math.isfinite(number):
             raise _error(f".{key}: expected a finite number, got {_short(number)}")
         si = float(number) * UNIT_TO_SI[unit]
-        if not math.isfinite(si):
-            raise _error(f".{key}: {number!r} {unit} is too large")
+        where = "" if key == "value" else f".{key}"  # the quantity itself, or its uncertainty / one item
         if self.nonnegative and si < 0:
-            raise _error(f": must be >= 0 (non-physical), got {number!r} {unit}")
+            raise _error(f"{where}: must be >= 0 (non-physical), got {number!r} {unit}")
         if self.positive and not self.nonnegative and not si > 0:
-            raise _error(f": must be > 0 (non-physical), got {number!r} {unit}")
-        if self.maximum is not None and si > self.maximum:
-            raise _error(f": must be <= {self.maximum:g} {self.units[0]}, got {number!r} {unit}")
+            raise _error(f"{where}: must be > 0 (non-physical), got {number!r} {unit}")
+        if not abs(si) <= self.limit:
+            bound = f"within ±{self.limit:g}" if self.signed else f"<= {self.limit:g}"
+            raise _error(f"{where}: must be {bound} {self.units[0]}, got {number!r} {unit}")
         return si
 
     def __get_pydantic_core_schema__(self, source: Any, handler: Any) -> core_schema.CoreSchema:
@@ -182,18 +198,17 @@ _INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
 _FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)"
                     r"|\.(?:nan|NaN|NAN))$")
 _BOOL = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
-_REPLACED = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")
+_REPLACED = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float", "tag:yaml.org,2002:bool",
+             "tag:yaml.org,2002:timestamp")  # YAML 1.2 core has no timestamps: a date is text
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parser when present (12x faster)
     """Safe YAML with the YAML 1.2 core scalars (1e300 is a number, 1_0 and yes are text),
     duplicate keys refused and aliases refused (a recursive alias cannot be validated)."""
 
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        if self.check_event(yaml.AliasEvent):
-            mark = self.peek_event().start_mark
-            raise yaml.MarkedYAMLError(problem="aliases (*name) are not allowed in a robot file", problem_mark=mark)
-        return super().compose_node(parent, index)
+    def construct_document(self, node: Any) -> Any:
+        _refuse_aliases(node)
+        return super().construct_document(node)
 
     def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
         seen: set[Any] = set()
@@ -207,9 +222,25 @@ class _Loader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
+def _refuse_aliases(root: Any) -> None:
+    """A node reached twice is an alias (`*name`): refused, as a recursive one would never end."""
+    seen: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            raise yaml.MarkedYAMLError(problem="aliases (*name) are not allowed in a robot file",
+                                       problem_mark=node.start_mark)
+        seen.add(id(node))
+        if isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
+        elif isinstance(node, yaml.MappingNode):
+            stack.extend(part for pair in node.value for part in pair)
+
+
 _Loader.yaml_implicit_resolvers = {
     first: [(tag, rx) for tag, rx in resolvers if tag not in _REPLACED]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    for first, resolvers in yaml.resolver.Resolver.yaml_implicit_resolvers.items()
 }
 _Loader.add_implicit_resolver("tag:yaml.org,2002:bool", _BOOL, list("tTfF"))
 _Loader.add_implicit_resolver("tag:yaml.org,2002:int", _INT, list("-+0123456789"))

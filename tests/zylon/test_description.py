@@ -48,7 +48,7 @@ def _write_variant(tmp_path: Path, old: str, new: str) -> Path:
     [
         ("unit: kg, source", "unit: lb, source", "arm.module_mass.unit: expected kg"),
         ("[197, 197, 170, 170, 136, 136]", "[197, 197, 170, 170, 136]", "arm.module_com.value: expected 6"),
-        ("[197, 197, 170, 170, 136, 136]", "[197, 197, -170, 170, 136, 136]", "arm.module_com: must be > 0"),
+        ("[197, 197, 170, 170, 136, 136]", "[197, 197, -170, 170, 136, 136]", "arm.module_com.value[2]: must be > 0"),
         ('source: "Table 1, K_1"', 'note: "no source"', "cable.k1.source: every number needs a source"),
         ("uncertainty: 1.73e+4, ", "", "cable.k1.uncertainty: missing; expected a number"),
     ],

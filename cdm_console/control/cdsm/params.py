@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from cdm_console.model.cdsm.description import CdsmDescription
-from cdm_console.params import Param, Relation, require_choice
+from cdm_console.params import Param, ParamError, Relation, file_param, require_choice
 
 CONTROLLERS = ("theorem1", "theorem2", "pid")
 
@@ -18,7 +18,10 @@ CONTROLLERS = ("theorem1", "theorem2", "pid")
 def _gain(name: str, preset: dict[str, Any], fallback: float, low: float, high: float, group: str,
           description: str, unit: str = "-", *, live: bool = True) -> Param:
     """A gain whose default is the preset's value (or `fallback` when the preset has none)."""
-    default = float(preset.get(name, fallback))
+    value = preset.get(name, fallback)
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ParamError(f"{name}: expected a number in [{low:g}, {high:g}], got {value!r}")
+    default = float(value)
     return Param(name, default, unit, low, high, step=(high - low) / 1000, description=description, group=group,
                  live=live)
 
@@ -80,32 +83,33 @@ def low_level_params(preset: dict[str, Any]) -> list[Param]:
 
 def run_params(desc: CdsmDescription) -> list[Param]:
     """Tension bounds, path timing, initial error and plant knobs (defaults from robot.yaml)."""
-    p = desc.path
+    p, f = desc.path, file_param
     return [
-        Param("T_min", desc.t_min, "N", 1, 500, 1, "lower tension bound of the distribution", "distribution",
-              relations=(Relation(("T_min", "T_max"), lambda low, high: low < high, "T_min < T_max"),)),
-        Param("T_max", desc.t_max, "N", 100, 5000, 10, "upper tension bound of the distribution", "distribution"),
-        Param("arc_duration", p["arc_duration"], "s", 1, 20, 0.1, "duration of the arc P0P1", "trajectory",
-              live=False),
-        Param("line_duration", p["line_duration"], "s", 0.5, 20, 0.1, "duration of the line P1P2", "trajectory",
-              live=False),
-        Param("line_length", p["line_length"] * 1e3, "mm", 10, 300, 1, "length of the line P1P2", "trajectory",
-              live=False),
-        Param("initial_error", p["initial_error"], "rad", 0, 0.3, 0.01, "q(0) - q_d(0) on every joint", "trajectory",
-              live=False),
-        Param("routing_error", desc.routing_error_m * 1e3, "mm", 0, 10, 0.1,
-              "std of the plant's attachment-point errors (unknown to the controller)", "plant", live=False),
-        Param("capstan_mu", float(desc.routing.mu), "-", 0, 0.5, 0.01, "capstan friction coefficient (plant and model)",
-              "plant", live=False),
+        f("tensions.t_min", "T_min", desc.t_min, "N", 1, 500, 1, "lower tension bound of the distribution",
+          "distribution", relations=(Relation(("T_min", "T_max"), lambda low, high: low < high, "T_min < T_max"),)),
+        f("tensions.t_max", "T_max", desc.t_max, "N", 100, 5000, 10, "upper tension bound of the distribution",
+          "distribution"),
+        f("path.arc_duration", "arc_duration", p["arc_duration"], "s", 1, 20, 0.1, "duration of the arc P0P1",
+          "trajectory", live=False),
+        f("path.line_duration", "line_duration", p["line_duration"], "s", 0.5, 20, 0.1, "duration of the line P1P2",
+          "trajectory", live=False),
+        f("path.line_length", "line_length", p["line_length"] * 1e3, "mm", 10, 300, 1, "length of the line P1P2",
+          "trajectory", live=False),
+        f("path.initial_error", "initial_error", p["initial_error"], "rad", 0, 0.3, 0.01,
+          "q(0) - q_d(0) on every joint", "trajectory", live=False),
+        f("plant_truth.routing_error", "routing_error", desc.routing_error_m * 1e3, "mm", 0, 10, 0.1,
+          "std of the plant's attachment-point errors (unknown to the controller)", "plant", live=False),
+        f("routing.capstan_mu", "capstan_mu", float(desc.routing.mu), "-", 0, 0.5, 0.01,
+          "capstan friction coefficient (plant and model)", "plant", live=False),
         Param("capstan_model", "sliding", "", description="the controller's L: 'sliding' uses each cable's measured "
               "direction, 'paid_out' the paper's e^(+mu phi) of eq. (A2) at all times",
               group="plant", choices=("sliding", "paid_out"), live=False),
-        Param("cable_stiffness", desc.cable_stiffness * 1e-3, "N/mm", 5, 1000, 1, "lumped input-side cable stiffness",
-              "plant", live=False),
-        Param("joint_friction", desc.joint_friction, "N·m·s/rad", 0, 10, 0.01, "true joint viscous friction F",
-              "plant", live=False),
-        Param("plant_step", desc.plant_step_s * 1e3, "ms", 0.05, 2, 0.05, "plant integration step", "plant",
-              live=False),
+        f("cables.stiffness", "cable_stiffness", desc.cable_stiffness * 1e-3, "N/mm", 5, 1000, 1,
+          "lumped input-side cable stiffness", "plant", live=False),
+        f("joints.viscous_friction", "joint_friction", desc.joint_friction, "N·m·s/rad", 0, 10, 0.01,
+          "true joint viscous friction F", "plant", live=False),
+        f("rates.plant_step", "plant_step", desc.plant_step_s * 1e3, "ms", 0.05, 2, 0.05, "plant integration step",
+          "plant", live=False),
     ]
 
 

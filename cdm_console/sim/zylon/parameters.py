@@ -10,7 +10,7 @@ from __future__ import annotations
 from cdm_console.control.zylon.gains import gains_46
 from cdm_console.model.zylon.cable import CablePairs
 from cdm_console.model.zylon.description import MAX_RUN_S, ZylonDescription, run_length_s
-from cdm_console.params import Param, Relation
+from cdm_console.params import Param, Relation, file_param
 
 #: Control tick (s): reference, N_x, Lyapunov monitor and recording; the law acts continuously.
 TICK_S = 0.01
@@ -27,10 +27,12 @@ def gain_params(desc: ZylonDescription) -> list[Param]:
     params = []
     for i in range(n):
         j = i + 1
-        params.append(Param(f"kp3_{j}", float(desc.kp3_default[i]), "m/(s·rad)", 0.001, 20.0, 0.01,
-                            f"K_p3 of joint {j}: position gain (anchor velocity per rad of error)", group="gains"))
-        params.append(Param(f"kp4_{j}", float(desc.kp4_default[i]), "m/rad", 0.001, 20.0, 0.01,
-                            f"K_p4 of joint {j}: velocity gain (anchor velocity per rad/s)", group="gains"))
+        params.append(file_param(f"controller.kp3.value[{i}]", f"kp3_{j}", float(desc.kp3_default[i]),
+                                 "m/(s·rad)", 0.001, 20.0, 0.01,
+                                 f"K_p3 of joint {j}: position gain (anchor velocity per rad of error)", group="gains"))
+        params.append(file_param(f"controller.kp4.value[{i}]", f"kp4_{j}", float(desc.kp4_default[i]),
+                                 "m/rad", 0.001, 20.0, 0.01,
+                                 f"K_p4 of joint {j}: velocity gain (anchor velocity per rad/s)", group="gains"))
     params.append(Param("expert_gains", False, description="Set K_p1, K_p2 freely instead of by (46)",
                         group="gains (expert)"))
     for i in range(n):
@@ -47,14 +49,19 @@ def experiment_params(desc: ZylonDescription) -> list[Param]:
     return [
         Param("seed", 1, "", 0, 2**31 - 1, 1, "Seed of the initial configuration and the steps", group="experiment",
               integer=True),
-        Param("hold_s", desc.hold_s, "s", 0.1, 600.0, 1.0, "Hold of the initial configuration", group="experiment",
+        file_param("experiment.hold", "hold_s", desc.hold_s, "s", 0.1, 600.0, 1.0, "Hold of the initial configuration",
+                   group="experiment",
               relations=(RUN_LENGTH,)),
-        Param("step_interval_s", desc.step_interval_s, "s", 0.1, 600.0, 1.0, "Length of the first step intervals",
+        file_param("experiment.step_interval", "step_interval_s", desc.step_interval_s, "s", 0.1, 600.0, 1.0,
+                   "Length of the first step intervals",
               group="experiment"),
-        Param("last_interval_s", desc.last_interval_s, "s", 0.1, 600.0, 1.0, "Length of the last two intervals",
+        file_param("experiment.last_interval", "last_interval_s", desc.last_interval_s, "s", 0.1, 600.0, 1.0,
+                   "Length of the last two intervals",
               group="experiment"),
-        Param("steps", desc.steps, "", 2, 50, 1, "Number of random steps", group="experiment", integer=True),
-        Param("step_amplitude", desc.step_amplitude_rad, "rad", 0.0, 0.5, 0.01, "Steps are drawn in [-A, A]",
+        file_param("experiment.steps", "steps", desc.steps, "", 2, 50, 1, "Number of random steps", group="experiment",
+                   integer=True),
+        file_param("experiment.step_amplitude", "step_amplitude", desc.step_amplitude_rad, "rad", 0.0, 0.5, 0.01,
+                   "Steps are drawn in [-A, A]",
               group="experiment"),
         Param("settling_fraction", 0.02, "", 0.001, 0.5, 0.001,
               "Settling band: this fraction of each joint's step, around its target q*",
