@@ -185,6 +185,8 @@ class Param:
             return value
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ParamError(f"{self.name}: expected a number in {self.range_text()}, got {value!r}")
+        if isinstance(value, int) and abs(value) > 2**63:  # math.isfinite would overflow on it
+            raise ParamError(f"{self.name}: {len(str(value))}-digit integer is out of range {self.range_text()}")
         if not math.isfinite(value):
             raise ParamError(f"{self.name}: {value!r} is not finite; expected {self.range_text()}")
         if kind == "int" and int(value) != value:
