@@ -24,7 +24,12 @@ from cdm_console.sim.runner import run_to_end
 #: Environment variable that lets an unexpected error show its traceback (for bug reports).
 DEBUG_ENV = "CDM_CONSOLE_DEBUG"
 #: Modules that add a sub-command through `register(subparsers)`.
-PLUGIN_COMMANDS = ("cdm_console.sessions.cli", "cdm_console.calibration.cli")
+PLUGIN_COMMANDS = (
+    "cdm_console.sessions.cli",
+    "cdm_console.calibration.cli",
+    "cdm_console.claims.cli",
+    "cdm_console.studies.cli",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -7,10 +7,9 @@ from pathlib import Path
 from typing import Any
 
 from cdm_console.control.cdsm.params import CONTROLLERS, declared, run_params
-from cdm_console.model.cdsm.description import CdsmDescription, load_description
+from cdm_console.model.cdsm.description import ROBOT_DIR, CdsmDescription, load_description
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, require_choice
-from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
 
 EXPERIMENTS = ("charging",)
@@ -27,11 +26,11 @@ class CdsmKit:
     default_experiment = "charging"
 
     def __init__(self, robot_file: Path | None = None) -> None:
-        self.robot_file = robot_file or ROBOTS_DIR / "cdsm_3dof" / "robot.yaml"
+        self.robot_file = robot_file or ROBOT_DIR / "robot.yaml"
 
     def with_robot_file(self, robot_file: Path) -> CdsmKit:
         """The same kit reading another robot file (validated now)."""
-        kit = CdsmKit(robot_file)
+        kit = CdsmKit(Path(robot_file))
         _ = kit.description
         return kit
 

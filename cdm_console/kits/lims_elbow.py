@@ -7,7 +7,6 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from cdm_console.calibration import store as calibration_store
 from cdm_console.control.lims import kinematics, pid, proposed
 from cdm_console.control.lims.knowledge import ElbowKnowledge
 from cdm_console.control.trajectories import TRAJECTORY_PARAMS
@@ -16,7 +15,7 @@ from cdm_console.model.lims.description import LimsDescription, load_lims_descri
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.registry import ROBOTS_DIR
-from cdm_console.sim.lims.params import RIG_PARAMS
+from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
 CONTROLLERS = {
@@ -107,7 +106,7 @@ class LimsKit:
         return self._declared(self.description, experiment, controller)
 
     def _declared(self, description: LimsDescription, experiment: str, controller: str) -> list[Param]:
-        declared = {p.name: p for p in (*RIG_PARAMS, *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
+        declared = {p.name: p for p in (*rig_params(description), *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
         entry = description.experiments[experiment]
         preset = (description.controller_presets.get(controller) or {}).get("values", {})
         variants = entry.get("variants") or [{}]
@@ -145,6 +144,8 @@ class LimsKit:
         elif calibration == "oracle":
             kin = true_fkin(params, d)
         else:
+            from cdm_console.calibration import store as calibration_store  # scipy: only for saved calibrations
+
             saved = calibration_store.resolve(self.name, calibration)
             kin = saved.kinematics(ideal_fkin(d.n_segments, d.d_m, d.rho_m))
             calibration = saved.id

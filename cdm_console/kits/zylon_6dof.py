@@ -7,9 +7,8 @@ from pathlib import Path
 from typing import Any
 
 from cdm_console.model.robot_file import RobotFileError
-from cdm_console.model.zylon.description import ZylonDescription, load_description
+from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
-from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
 
@@ -28,11 +27,11 @@ class ZylonKit:
     default_experiment = "random_steps"
 
     def __init__(self, robot_file: Path | None = None) -> None:
-        self.robot_file = robot_file or ROBOTS_DIR / "zylon_6dof" / "robot.yaml"
+        self.robot_file = robot_file or ROBOT_DIR / "robot.yaml"
 
     def with_robot_file(self, robot_file: Path) -> ZylonKit:
         """The same kit reading another robot file (validated now)."""
-        kit = ZylonKit(robot_file)
+        kit = ZylonKit(Path(robot_file))
         try:
             kit.declared_params(kit.default_experiment, kit.default_controller)
         except ParamError as exc:

@@ -20,7 +20,7 @@ from types import UnionType
 from typing import Annotated, Any, Union, get_args, get_origin
 
 import yaml
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from pydantic_core import PydanticCustomError, core_schema
 
 from cdm_console.params import UNIT_TO_SI
@@ -186,6 +186,19 @@ def param_value(value: Any) -> bool | int | float | str:
     raise _error(f": expected a finite number, true/false or text, got {_short(value)}")
 
 
+class Claim(Section):
+    """One claim of the paper in a robot file's `claims` list; `cdm_console.claims.ledger` parses its
+    expressions (`check`, `value`) and checks the ids are unique."""
+
+    id: str = Field(min_length=1, description="unique within the file")
+    claim: str = Field(min_length=1, description="the claim in a few words")
+    where: str = Field(min_length=1, description="where the paper makes it (section, figure, table)")
+    check: str = Field(min_length=1, description="expression over run metrics that decides holds / fails")
+    value: str | None = Field(None, min_length=1, description="the sim's number shown for the claim (one metric)")
+    paper: float | str | None = Field(None, description="the paper's number beside it")
+    why: str | None = Field(None, min_length=1, description="the physical reason, where the claim fails")
+
+
 def relation(field: str, text: str) -> PydanticCustomError:
     """Error of a relation between fields of a section (`field` relative to the section)."""
     return _error(f".{field}: {text}")
@@ -303,7 +316,7 @@ def validate(data: Mapping[str, Any], model: type[Section], path: Path) -> dict[
 def _format(error: Mapping[str, Any], model: type[Section]) -> str:
     """One error as 'field.path: what was expected, got what'."""
     loc = [part for part in error["loc"] if not (isinstance(part, str) and part.startswith("function-"))]
-    field = ".".join(f"[{p}]" if isinstance(p, int) else str(p) for p in loc).replace(".[", "[")
+    field = _dotted(loc)
     kind = error["type"]
     if kind == "robot_file":
         text = error["ctx"]["text"]
@@ -314,9 +327,15 @@ def _format(error: Mapping[str, Any], model: type[Section]) -> str:
         return f"{field}: missing; expected {_expected(model, loc)}"
     if kind == "extra_forbidden":
         allowed = ", ".join(_allowed(model, loc[:-1]))
-        return f"{field}: unknown key {loc[-1]!r}; allowed here: {allowed}"
+        section = _dotted(loc[:-1])
+        return f"{section + ': ' if section else ''}unknown key {loc[-1]!r}; allowed here: {allowed}"
     message = error["msg"].removeprefix("Value error, ")
     return f"{field or 'top level'}: {message[:1].lower()}{message[1:]}, got {_short(error.get('input'))}"
+
+
+def _dotted(loc: list[Any]) -> str:
+    """A field path as written in messages: 'experiments.exp1.variants[0].load_kg'."""
+    return ".".join(f"[{p}]" if isinstance(p, int) else str(p) for p in loc).replace(".[", "[")
 
 
 def _walk(model: Any, loc: list[Any]) -> Any:

@@ -99,6 +99,9 @@ def run_params(desc: CdsmDescription) -> list[Param]:
           "q(0) - q_d(0) on every joint", "trajectory", live=False),
         f("plant_truth.routing_error", "routing_error", desc.routing_error_m * 1e3, "mm", 0, 10, 0.1,
           "std of the plant's attachment-point errors (unknown to the controller)", "plant", live=False),
+        f("plant_truth.routing_error_seed", "routing_error_seed", desc.routing_error_seed, "", 0, 2**31 - 1, 1,
+          "seed of the plant's attachment-point errors (a Monte-Carlo draw varies it)", "plant", integer=True,
+          live=False),
         f("routing.capstan_mu", "capstan_mu", float(desc.routing.mu), "-", 0, 0.5, 0.01,
           "capstan friction coefficient (plant and model)", "plant", live=False),
         Param("capstan_model", "sliding", "", description="the controller's L: 'sliding' uses each cable's measured "

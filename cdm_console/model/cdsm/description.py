@@ -19,7 +19,7 @@ from pydantic import Field, PlainValidator, model_validator
 from cdm_console.model.cdsm.geometry import ArmGeometry
 from cdm_console.model.cdsm.regressor import paper_parameters
 from cdm_console.model.cdsm.routing import CableRouting
-from cdm_console.model.robot_file import Quantity, Section, load_yaml, param_value, relation, validate
+from cdm_console.model.robot_file import Claim, Quantity, Section, load_yaml, param_value, relation, validate
 
 ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "cdsm_3dof"
 @dataclass(frozen=True)
@@ -72,6 +72,10 @@ class CdsmDescription:
     routing_error_seed: int
     path: dict[str, float]
     presets: dict[str, dict[str, Any]]
+    file: Path
+    """The robot file this was loaded from."""
+    urdf_path: Path
+    """The URDF named by the file (next to it); the plant's Pinocchio model is built from it."""
 
     def paper_pi(self, friction: float) -> np.ndarray:
         """pi (A5) of these links with joint viscous friction `friction`."""
@@ -267,6 +271,7 @@ class CdsmFile(Section):
     plant_truth: PlantTruth
     path: PathSection
     controllers: Controllers
+    claims: list[Claim] | None = Field(None, description="the paper's claims and how the simulation checks them")
 
 
 SCHEMA = CdsmFile
@@ -348,4 +353,6 @@ def load_description(path: Path = ROBOT_DIR / "robot.yaml") -> CdsmDescription:
         routing_error_seed=int(data["plant_truth"]["routing_error_seed"]),
         path=data["path"],
         presets=data["controllers"],
+        file=path,
+        urdf_path=path.parent / data["urdf"],
     )

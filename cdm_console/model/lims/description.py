@@ -13,7 +13,16 @@ from typing import Annotated, Any
 
 from pydantic import Field, PlainValidator, model_validator
 
-from cdm_console.model.robot_file import Quantity, RobotFileError, Section, load_yaml, param_value, relation, validate
+from cdm_console.model.robot_file import (
+    Claim,
+    Quantity,
+    RobotFileError,
+    Section,
+    load_yaml,
+    param_value,
+    relation,
+    validate,
+)
 
 #: Fastest plant (and drive, and joint loop) rate a robot file may ask for.
 MAX_PLANT_HZ = 100_000.0
@@ -23,7 +32,6 @@ Mass = Annotated[float, Quantity("mass")]
 Inertia = Annotated[float, Quantity("inertia")]
 Stiffness = Annotated[float, Quantity("stiffness")]
 Force = Annotated[float, Quantity("force")]
-Ratio = Annotated[float, Quantity("ratio")]
 Count = Annotated[float, Quantity("count", maximum=1e9)]
 Rate = Annotated[float, Quantity("frequency", maximum=MAX_PLANT_HZ)]
 Signed = Annotated[float, Quantity("ratio", positive=False)]
@@ -78,7 +86,6 @@ class Actuator(Section):
     """Motor and gear at the drum."""
 
     drum_inertia: Inertia = Field(description="J_rho, motor and gear at the drum")
-    gear_ratio: Ratio = Field(description="reducer ratio")
 
 
 class Sensors(Section):
@@ -181,6 +188,7 @@ class LimsFile(Section):
     plant_truth: PlantTruth
     controllers: dict[str, Preset] = Field(description="presets by controller name")
     experiments: dict[str, Experiment] = Field(min_length=1, description="experiments by name")
+    claims: list[Claim] | None = Field(None, description="the paper's claims and how the simulation checks them")
 
 
 SCHEMA = LimsFile

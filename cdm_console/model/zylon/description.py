@@ -13,7 +13,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from cdm_console.model.robot_file import Quantity, Section, load_yaml, relation, validate
+from cdm_console.model.robot_file import Claim, Quantity, Section, load_yaml, relation, validate
 
 #: Folder of this robot's files.
 ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "zylon_6dof"
@@ -171,6 +171,7 @@ class ZylonFile(Section):
     cable: CableSection
     controller: ControllerSection
     experiment: ExperimentSection
+    claims: list[Claim] | None = Field(None, description="the paper's claims and how the simulation checks them")
 
     @model_validator(mode="after")
     def _gains_per_joint(self) -> ZylonFile:
