@@ -96,5 +96,5 @@ def test_every_shipped_ledger_loads_and_names_real_runs(robot: str) -> None:
 def test_a_ledger_file_that_is_not_yaml_is_one_line(tmp_path: Path) -> None:
     path = tmp_path / "robot.yaml"
     path.write_text("claims: [\n", encoding="utf-8")
-    with pytest.raises(ClaimsError, match=r"robot\.yaml: cannot read"):
+    with pytest.raises(ClaimsError, match=r"robot\.yaml: not valid YAML: line 2, column 1"):
         load_claims(path)
