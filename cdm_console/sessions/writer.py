@@ -62,7 +62,7 @@ class SessionWriter:
         self._last_row: dict[str, np.ndarray] | None = None
         self._change_next = len(sim.param_changes())
         self._frames = FrameBuffer()
-        self._last_take_t = -np.inf
+        self._last_frame_t = -np.inf
         self._chunk_index = 0
         self._last_flush_wall = time.monotonic()
         self._last_flush_t = sim.t
@@ -133,15 +133,16 @@ class SessionWriter:
             self._finish(True, "reset")
             return
         self.t_seen = t
-        frame_due = t - self._last_take_t >= self.frame_interval_s - 1e-12
+        frame_due = t - self._last_frame_t >= self.frame_interval_s - 1e-12
         flush_due = (t - self._last_flush_t >= self.flush_interval_s
                      or time.monotonic() - self._last_flush_wall >= self.flush_interval_s)
         if frame_due or flush_due:  # a chunk holds every row up to now, not only up to the last frame
             if not self._take():
                 self._finish(True, "reset")
                 return
-            if frame_due:
+            if frame_due:  # frames keep their own 20 ms cadence, whatever the chunks do
                 self._frames.append(self.sim.snapshot())
+                self._last_frame_t = t
         if flush_due:
             self.flush()
 
@@ -164,7 +165,6 @@ class SessionWriter:
             self._pending.append(rows)
             self._row_next += n
             self._last_row = {k: v[-1:] for k, v in rows.items()}
-        self._last_take_t = self.sim.t
         return True
 
     def flush(self) -> None:

@@ -138,3 +138,15 @@ def test_force_never_removes_a_folder_that_is_not_a_session(root: Path) -> None:
     with pytest.raises(SessionError, match="not a session"):
         SessionWriter.open(FakeSim(), "notes", root=root, force=True)
     assert (root / "notes" / "keep.txt").read_text() == "mine"
+
+
+def test_frames_keep_their_cadence_when_chunks_are_written_often(root: Path) -> None:
+    """A chunk due by wall time takes the rows up to now; the 20 ms frames are not thinned by it."""
+    sim = FakeSim(0.5)
+    writer = SessionWriter.open(sim, "often", root=root, flush_interval_s=1e-9)  # a chunk at every update
+    for _ in range(round(0.5 / sim.control_dt)):
+        sim.step()
+        writer.update()
+    writer.close()
+    frames = load_session("often", root).frames
+    assert np.diff(frames.t).max() <= writer.frame_interval_s + sim.control_dt + 1e-9
