@@ -18,11 +18,11 @@ from typing import Any
 
 import msgspec
 import pytest
-import viser
 from console.conftest import load_kit, wait_until
+from console.ws_client import hello, open_raw
 from viser import _messages
 from websockets.exceptions import ConnectionClosed
-from websockets.sync.client import ClientConnection, connect
+from websockets.sync.client import ClientConnection
 
 from cdm_console.console.app import ConsoleApp
 
@@ -44,9 +44,8 @@ def console(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Console
 
 
 def _open(app: ConsoleApp) -> ClientConnection:
-    """A raw websocket to the console, as a browser tab opens it (same Origin as the page)."""
-    return connect(f"ws://127.0.0.1:{app.port}", subprotocols=[f"viser-v{viser.__version__}"],
-                   origin=f"http://127.0.0.1:{app.port}", open_timeout=30, max_size=None)
+    """A raw websocket to the console, as a browser tab on its page opens it (same Origin)."""
+    return open_raw(app.url, origin=app.url)
 
 
 def _encode(message: Any) -> bytes:
@@ -138,9 +137,7 @@ def test_a_storm_cannot_stop_stall_or_corrupt_the_run(console: ConsoleApp, capfd
     assert well_formed > 2000 and malformed > 200
     # still serving: a new client connects and the server answers it
     with _open(console) as fresh:
-        fresh.send(_encode(_messages.ViewerCameraMessage(
-            wxyz=(1.0, 0.0, 0.0, 0.0), position=(0.0, 0.0, 1.0), fov=1.0, near=0.01, far=100.0, image_height=480,
-            image_width=640, look_at=(0.0, 0.0, 0.0), up_direction=(0.0, 0.0, 1.0))))
+        hello(fresh)
         assert fresh.recv(timeout=30)
     # the run still advances: reset it and let it go
     runtime.request_drag(None)
