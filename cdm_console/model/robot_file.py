@@ -20,7 +20,7 @@ from types import UnionType
 from typing import Annotated, Any, Union, get_args, get_origin
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, PlainValidator, ValidationError
 from pydantic_core import PydanticCustomError, core_schema
 
 from cdm_console.params import UNIT_TO_SI
@@ -197,6 +197,10 @@ class Claim(Section):
     value: str | None = Field(None, min_length=1, description="the sim's number shown for the claim (one metric)")
     paper: float | str | None = Field(None, description="the paper's number beside it")
     why: str | None = Field(None, min_length=1, description="the physical reason, where the claim fails")
+
+
+ParamValue = Annotated[Any, PlainValidator(param_value)]
+"""A parameter value in a robot file (checked against the parameter's declaration by the kit)."""
 
 
 def relation(field: str, text: str) -> PydanticCustomError:
@@ -391,7 +395,11 @@ def _allowed(model: type[Section], loc: list[Any]) -> list[str]:
 
 
 def schema_fields(model: type[Section], prefix: str = "") -> Iterator[dict[str, Any]]:
-    """Every field of a robot-file schema: path, type, unit(s), range, required, description."""
+    """Every field of a robot-file schema: path, type, unit(s), range, required, description.
+
+    Mappings of sections by name appear as `<name>` in the path (`experiments.<name>.title`), lists
+    of sections as `[]` (`claims[].id`); this is what the robot-file reference is built from.
+    """
     for name, info in model.model_fields.items():
         path = f"{prefix}{name}"
         node = _annotation(info)
@@ -399,17 +407,35 @@ def schema_fields(model: type[Section], prefix: str = "") -> Iterator[dict[str, 
         if isinstance(node, Quantity):
             yield {**entry, "type": "quantity list" if node.per_item else "quantity", "dimension": node.dimension,
                    "units": node.units, "range": node.range_text()}
-        elif isinstance(node, type) and issubclass(node, BaseModel):
-            yield {**entry, "type": "section"}
-            yield from schema_fields(node, f"{path}.")
+            continue
+        inner, suffix = _unwrap(node), ""
+        if get_origin(inner) is dict:
+            inner, suffix = _unwrap(get_args(inner)[1]), ".<name>"
+        elif get_origin(inner) is list:
+            inner, suffix = _unwrap(get_args(inner)[0]), "[]"
+        if isinstance(inner, type) and issubclass(inner, BaseModel):
+            text = entry["description"] or (inner.__doc__ or "").strip().splitlines()[0]
+            kind = {"": "section", ".<name>": "sections by name", "[]": "list of sections"}[suffix]
+            yield {**entry, "description": text, "type": kind, "range": _constraint_text(info)}
+            yield from schema_fields(inner, f"{path}{suffix}.")
         else:
-            yield {**entry, "type": str(node).replace("typing.", ""), "range": _constraint_text(info)}
+            yield {**entry, "type": _type_name(node), "range": _constraint_text(info)}
+
+
+def _type_name(node: Any) -> str:
+    """'str', 'float', 'list[float] | None', ... as a reader of the reference wants it."""
+    if isinstance(node, type) and get_origin(node) is None:
+        return node.__name__
+    text = re.sub(r"Annotated\[Any, PlainValidator\(func=<function param_value[^\]]*\)\]", "number | bool | text",
+                  str(node).replace("typing.", ""))
+    return re.sub(r"\b(?:[a-z_]+\.)+", "", text).replace("NoneType", "None")
 
 
 def _constraint_text(info: Any) -> str:
     parts = []
     for meta in info.metadata:
-        for attr, word in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<="), ("min_length", "length >=")):
+        for attr, word in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<="), ("min_length", "length >="),
+                           ("max_length", "length <=")):
             if getattr(meta, attr, None) is not None:
                 parts.append(f"{word} {getattr(meta, attr)}")
     return " and ".join(parts)

@@ -125,3 +125,18 @@ def test_reset_ends_the_recording_and_refusals_are_shown(app: ConsoleApp, root: 
     assert load_session("cut", root).meta["ended_by"] == "reset"
     tab.record.value = True
     assert "already exists" in app.header.notice and tab.writer is None
+
+
+def test_a_finished_run_is_not_recorded_and_an_idle_recording_is_discarded(app: ConsoleApp, root: Path) -> None:
+    tab = app.sessions
+    tab.name.value = "idle"
+    tab.record.value = True  # the run is paused: recording waits for Play
+    assert tab.writer is not None
+    tab.record.value = True  # stopped before anything ran: nothing to keep
+    assert tab.writer is None and "discarded" in app.header.notice and "Discarded" in tab.record_status.content
+    assert not (root / "idle").exists() and "idle" not in tab.choice.options
+    with app.runtime.lock:
+        app.runtime.finished = True
+    tab.name.value = "late"
+    tab.record.value = True
+    assert tab.writer is None and "not recording: the run has finished" in app.header.notice

@@ -14,12 +14,12 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import numpy as np
-from pydantic import Field, PlainValidator, model_validator
+from pydantic import Field, model_validator
 
 from cdm_console.model.cdsm.geometry import ArmGeometry
 from cdm_console.model.cdsm.regressor import paper_parameters
 from cdm_console.model.cdsm.routing import CableRouting
-from cdm_console.model.robot_file import Claim, Quantity, Section, load_yaml, param_value, relation, validate
+from cdm_console.model.robot_file import Claim, ParamValue, Quantity, Section, load_yaml, relation, validate
 
 ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "cdsm_3dof"
 @dataclass(frozen=True)
@@ -93,7 +93,6 @@ Length, SignedLength, Angle = _q("length"), _q("length", signed=True), _q("angle
 Time = _q("time", maximum=600.0)
 Mass, Inertia = _q("mass"), _q("inertia")
 Bits = _q("count", maximum=64)
-ParamValue = Annotated[Any, PlainValidator(param_value)]
 #: Most plant steps per control period.
 MAX_PLANT_STEPS_PER_TICK = 1000
 

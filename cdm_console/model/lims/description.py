@@ -11,15 +11,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any
 
-from pydantic import Field, PlainValidator, model_validator
+from pydantic import Field, model_validator
 
 from cdm_console.model.robot_file import (
     Claim,
+    ParamValue,
     Quantity,
     RobotFileError,
     Section,
     load_yaml,
-    param_value,
     relation,
     validate,
 )
@@ -36,7 +36,6 @@ Count = Annotated[float, Quantity("count", maximum=1e9)]
 Rate = Annotated[float, Quantity("frequency", maximum=MAX_PLANT_HZ)]
 Signed = Annotated[float, Quantity("ratio", positive=False)]
 SignedLength = Annotated[float, Quantity("length", positive=False)]
-ParamValue = Annotated[Any, PlainValidator(param_value)]
 
 #: Longest experiment: the recorder keeps one row per control tick (600 s at 1 kHz: 600,000 rows).
 MAX_DURATION_S = 600.0
