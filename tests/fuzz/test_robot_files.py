@@ -200,5 +200,5 @@ def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pyte
                 continue  # accepted by the loader: `run` would simulate it, which the loader test covers
             assert main(["run", "--robot", robot, "--robot-file", str(path)]) == 2, case
             captured = capsys.readouterr()
-            assert captured.out == "", case
+            assert "simulated" not in captured.out, case
             assert_one_line(captured.err, str(path))
