@@ -15,9 +15,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from cdm_console import __version__
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
-from cdm_console.registry import get_kit, robot_names
+from cdm_console.registry import check_plugins, get_kit, robot_choices
+from cdm_console.resources import SESSIONS_HELP
 from cdm_console.sessions.leftovers import clean_leftovers
 from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
@@ -37,7 +39,8 @@ TOKEN_ENV, OBSERVER_TOKEN_ENV = "CDM_CONSOLE_TOKEN", "CDM_CONSOLE_OBSERVER_TOKEN
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser."""
-    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__)
+    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__, epilog=SESSIONS_HELP + ".")
+    parser.add_argument("--version", action="version", version=f"cdm-console {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     serve = sub.add_parser("serve", help="start the browser console (default)")
@@ -45,7 +48,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve.set_defaults(func=cmd_serve)
 
     run = sub.add_parser("run", help="run an experiment headless and print its metrics")
-    run.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    run.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     run.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     run.add_argument("--experiment", default=None, help="experiment name, or 'all' (with --table)")
     run.add_argument("--controller", default=None)
@@ -59,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.set_defaults(func=cmd_run)
 
     params = sub.add_parser("params", help="list every declared parameter of a run")
-    params.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    params.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     params.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     params.add_argument("--controller", default=None)
     params.add_argument("--experiment", default=None)
@@ -67,7 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
     params.set_defaults(func=cmd_params)
 
     bench = sub.add_parser("bench", help="real-time factor of each experiment, a reference and whole processes")
-    bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
+    bench.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
     bench.add_argument("--study", action="store_true",
@@ -80,7 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_serve_args(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)
@@ -211,9 +214,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the `cdm-console` script."""
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
+    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
+    for problem in check_plugins():
+        print(f"cdm-console: {problem}", file=sys.stderr)
     try:
         note = clean_leftovers()
         if note:

@@ -14,7 +14,8 @@ from cdm_console.model.lims.cables import ideal_fkin
 from cdm_console.model.lims.description import LimsDescription, load_lims_description
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
-from cdm_console.registry import ROBOTS_DIR
+from cdm_console.plugins import ControllerPlugin, report
+from cdm_console.registry import ROBOTS_DIR, controller_plugins
 from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.simulation import LimsSimulation, true_fkin
 
@@ -32,13 +33,14 @@ class LimsKit:
     """Entry point for the CLI and the console (see `cdm_console.registry.RobotKit`)."""
 
     name = "lims_elbow"
-    controllers = tuple(CONTROLLERS)
     default_controller = "proposed"
     default_experiment = "exp1"
     #: Metrics of `cdm-console run --experiment all --table` (the paper's, plus bound and slack summaries).
+    #: Table III is shown both over the whole run and over the steady window (`mae_window_s`, 1.8-6 s).
     table_metrics = ("mae_deg", "mae_deg_window", "max_abs_err_deg", "tau_hat_min_nm", "tau_hat_max_nm",
-                     "tau_exceed_s", "tau_exceed_max_nm", "min_tension_n", "below_f0_s", "stick_peak_force_n",
-                     "stick_broken")
+                     "tau_hat_min_nm_window", "tau_hat_max_nm_window", "tau_exceed_s", "tau_exceed_max_nm",
+                     "sigma_saturated_s", "min_tension_n", "min_tension_n_window", "below_f0_s", "q_tilde_max_deg",
+                     "stick_peak_force_n", "stick_broken")
 
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOTS_DIR / "lims_elbow" / "robot.yaml"
@@ -72,7 +74,8 @@ class LimsKit:
 
     def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:
         """Every variant of `experiment` gives `controller` a valid, consistent parameter set."""
-        declared = self._declared(description, experiment, controller)
+        preset = (description.controller_presets.get(controller) or {}).get("values", {})
+        declared = self._declare(description, controller, CONTROLLERS[controller][1], preset, experiment)
         names = {p.name for p in declared}
         for index, variant in enumerate(description.experiments[experiment].get("variants") or [{}]):
             unknown = [k for k in variant if k not in names and not self._declared_anywhere(k)]
@@ -83,6 +86,39 @@ class LimsKit:
                 ParamSet.of(declared, {k: v for k, v in variant.items() if k in names})
             except ParamError as exc:
                 raise RobotFileError(f"{self.robot_file}: experiments.{experiment}.variants[{index}]: {exc}") from None
+
+    @cached_property
+    def plugin_controllers(self) -> dict[str, ControllerPlugin]:
+        """Plug-in controllers for this robot whose declarations fit it (the others are reported and left out)."""
+        accepted = {}
+        for name, plugin in controller_plugins(self.name, CONTROLLERS).items():
+            try:
+                self._check_plugin(plugin)
+            except ParamError as exc:
+                report(f"plug-in {name!r} (cdm_console.controllers): does not fit {self.name}: {exc}")
+            else:
+                accepted[name] = plugin
+        return accepted
+
+    def _check_plugin(self, plugin: ControllerPlugin) -> None:
+        """Its parameters must not re-declare the rig's or the trajectory's, and its presets must be valid."""
+        declared = ParamSet.of((*rig_params(self.description), *TRAJECTORY_PARAMS, *plugin.params))  # no twice
+        for name, value in plugin.presets.items():
+            declared.checked(name, value)
+
+    @property
+    def controllers(self) -> tuple[str, ...]:
+        """The shipped controllers, then the plug-ins'."""
+        return (*CONTROLLERS, *self.plugin_controllers)
+
+    def _controller(self, name: str) -> tuple[Any, tuple[Param, ...], dict[str, Any]]:
+        """(factory, declared parameters, preset values) of controller `name`."""
+        if name in CONTROLLERS:
+            factory, params = CONTROLLERS[name]
+            return factory, params, self.description.controller_presets.get(name, {}).get("values", {})
+        require_choice("controller", name, self.controllers)
+        plugin = self.plugin_controllers[name]
+        return plugin.factory, plugin.params, dict(plugin.presets)
 
     @property
     def title(self) -> str:
@@ -101,14 +137,15 @@ class LimsKit:
 
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
-        require_choice("controller", controller, CONTROLLERS)
+        _, params, preset = self._controller(controller)
         require_choice("experiment", experiment, self.experiments)
-        return self._declared(self.description, experiment, controller)
+        return self._declare(self.description, controller, params, preset, experiment)
 
-    def _declared(self, description: LimsDescription, experiment: str, controller: str) -> list[Param]:
-        declared = {p.name: p for p in (*rig_params(description), *TRAJECTORY_PARAMS, *CONTROLLERS[controller][1])}
+    def _declare(self, description: LimsDescription, controller: str, params: tuple[Param, ...],
+                 preset: dict[str, Any], experiment: str) -> list[Param]:
+        """Rig, trajectory and `params`, defaults from `preset`, the experiment's values and its first variant."""
+        declared = {p.name: p for p in (*rig_params(description), *TRAJECTORY_PARAMS, *params)}
         entry = description.experiments[experiment]
-        preset = (description.controller_presets.get(controller) or {}).get("values", {})
         variants = entry.get("variants") or [{}]
         layers = (
             (f"controllers.{controller}.values", preset, True),
@@ -129,7 +166,7 @@ class LimsKit:
 
     @staticmethod
     def _declared_anywhere(name: str) -> bool:
-        """Experiment values may address parameters of one controller only (e.g. tau_m)."""
+        """Experiment values may address parameters of one shipped controller only (e.g. its gains)."""
         return any(name == p.name for _, params in CONTROLLERS.values() for p in params)
 
     def duration_s(self, experiment: str) -> float:
@@ -171,7 +208,7 @@ class LimsKit:
     ) -> LimsSimulation:
         """A run ready to step."""
         params = ParamSet.of(self.declared_params(experiment, controller), overrides)
-        factory = CONTROLLERS[controller][0]
+        factory = self._controller(controller)[0]
         return LimsSimulation(
             self.description, factory, controller, experiment, params,
             self.knowledge(params, calibration), self.duration_s(experiment),

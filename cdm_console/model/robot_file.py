@@ -220,11 +220,12 @@ _REPLACED = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float", "tag:yaml.org,2
 
 
 class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parser when present (12x faster)
-    """Safe YAML with the YAML 1.2 core scalars (1e300 is a number, 1_0 and yes are text),
-    duplicate keys refused and aliases refused (a recursive alias cannot be validated)."""
+    """Safe YAML with the YAML 1.2 core scalars (1e300 is a number, 1_0 and yes are text), duplicate
+    keys refused, and aliases allowed only where they neither recurse nor expand the file past
+    `MAX_ENTRIES` (a recursive alias cannot be validated; a nested one can take forever)."""
 
     def construct_document(self, node: Any) -> Any:
-        _refuse_aliases(node)
+        _check_graph(node)
         return super().construct_document(node)
 
     def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
@@ -239,20 +240,40 @@ class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parse
         return super().construct_mapping(node, deep=deep)
 
 
-def _refuse_aliases(root: Any) -> None:
-    """A node reached twice is an alias (`*name`): refused, as a recursive one would never end."""
-    seen: set[int] = set()
-    stack = [root]
+#: Most entries a robot file may expand to (aliases share a node; expanded, a few can nest into billions).
+MAX_ENTRIES = 100_000
+
+
+def _check_graph(root: Any) -> None:
+    """Refuse a recursive alias (a node inside itself) and a file that aliases expand beyond `MAX_ENTRIES`."""
+    size: dict[int, int] = {}
+    on_path: set[int] = set()
+    stack: list[tuple[Any, bool]] = [(root, False)]
     while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            raise yaml.MarkedYAMLError(problem="aliases (*name) are not allowed in a robot file",
-                                       problem_mark=node.start_mark)
-        seen.add(id(node))
-        if isinstance(node, yaml.SequenceNode):
-            stack.extend(node.value)
-        elif isinstance(node, yaml.MappingNode):
-            stack.extend(part for pair in node.value for part in pair)
+        node, done = stack.pop()
+        children = _children(node)
+        if done:
+            on_path.discard(id(node))
+            size[id(node)] = 1 + sum(size[id(child)] for child in children)
+            if size[id(node)] > MAX_ENTRIES:
+                raise yaml.MarkedYAMLError(problem=f"expands to more than {MAX_ENTRIES} entries (aliases)",
+                                           problem_mark=node.start_mark)
+            continue
+        if id(node) in on_path:
+            raise yaml.MarkedYAMLError(problem="a recursive alias (a node inside itself)", problem_mark=node.start_mark)
+        if id(node) in size:
+            continue
+        on_path.add(id(node))
+        stack.append((node, True))
+        stack.extend((child, False) for child in children if id(child) not in size)
+
+
+def _children(node: Any) -> list[Any]:
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [part for pair in node.value for part in pair]
+    return []
 
 
 _Loader.yaml_implicit_resolvers = {

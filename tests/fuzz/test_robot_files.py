@@ -151,7 +151,11 @@ def test_every_field_broken(robot: str, folders: dict[str, Path], in_memory: dic
 
 RAW_CASES = {
     "duplicate key": (b"name: a\nname: b\n", "duplicate key 'name'"),
-    "recursive alias": (b"a: &x [*x]\n", "aliases"),
+    "recursive alias": (b"a: &x [*x]\n", "a recursive alias"),
+    "alias bomb": (b"a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n" + b"".join(
+        b"%s: &%s [%s]\n" % (k, k, b", ".join([b"*" + p] * 10)) for p, k in zip(b"abcd", b"bcde", strict=True)
+        for p, k in [(bytes([p]), bytes([k]))]),
+        "expands to more than"),
     "not UTF-8": (b"name: \xff\xfe\n", "not UTF-8"),
     "tab indentation": (b"name: a\n\ttitle: b\n", "not valid YAML"),
     "empty": (b"", "expected a mapping"),

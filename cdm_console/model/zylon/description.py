@@ -14,9 +14,10 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from cdm_console.model.robot_file import Claim, Quantity, Section, load_yaml, relation, validate
+from cdm_console.resources import ROBOTS_DIR
 
 #: Folder of this robot's files.
-ROBOT_DIR = Path(__file__).resolve().parents[3] / "robots" / "zylon_6dof"
+ROBOT_DIR = ROBOTS_DIR / "zylon_6dof"
 
 #: Longest random-step run: hold + steps and intervals (the recorder keeps one row per 10 ms tick).
 MAX_RUN_S = 3600.0
@@ -80,6 +81,10 @@ class ZylonDescription:
     cable_uncertainty: CableParams
     """Half-widths of Table 1's uncertainty on each cable parameter."""
     pretension_n: float
+    joint_encoder_bits: int
+    """Resolution of the joint encoders of the sampled sensor model (assumption, see robot.yaml)."""
+    tension_resolution_n: float
+    """Resolution of the cable-tension reading the strains are measured from (assumption)."""
     kp3_default: np.ndarray
     kp4_default: np.ndarray
     hold_s: float
@@ -136,6 +141,13 @@ class CableSection(Section):
     pretension: Annotated[float, Quantity("force")]
 
 
+class SensorsSection(Section):
+    """Resolutions of the sampled sensor model (`sensing: sampled`)."""
+
+    joint_encoder_bits: Annotated[float, Quantity("count", maximum=64)]
+    tension_resolution: Annotated[float, Quantity("force")]
+
+
 class ControllerSection(Section):
     """Default gains, one per joint."""
 
@@ -169,6 +181,7 @@ class ZylonFile(Section):
     title: str = Field(min_length=1)
     arm: ArmSection
     cable: CableSection
+    sensors: SensorsSection
     controller: ControllerSection
     experiment: ExperimentSection
     claims: list[Claim] | None = Field(None, description="the paper's claims and how the simulation checks them")
@@ -213,6 +226,8 @@ def load_description(path: Path | None = None) -> ZylonDescription:
         cable=CableParams(*(cable[k]["value"] for k in keys)),
         cable_uncertainty=CableParams(*(cable[k]["uncertainty"] for k in keys)),
         pretension_n=cable["pretension"],
+        joint_encoder_bits=int(data["sensors"]["joint_encoder_bits"]),
+        tension_resolution_n=data["sensors"]["tension_resolution"],
         kp3_default=np.array(ctrl["kp3"]),
         kp4_default=np.array(ctrl["kp4"]),
         hold_s=exp["hold"],

@@ -26,6 +26,7 @@ from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, enc
 from cdm_console.params import ParamSet
 from cdm_console.sim.lims import kernel
 from cdm_console.sim.lims.metrics import lims_metrics
+from cdm_console.sim.lims.params import rig_params
 from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 from cdm_console.sim.lims.view import LimsView
 from cdm_console.sim.loads import HandSpring, Stick
@@ -88,6 +89,8 @@ class LimsSimulation:
         self.control_dt = 1.0 / description.joint_loop_hz
         self.view = LimsView(description)
         self.changes = ParamChanges(params)
+        #: Plant, sensor and disturbance parameters; every other non-trajectory one belongs to the controller.
+        self._rig_names = frozenset(p.name for p in rig_params(description))
         self.reset()
 
     # -- Simulation protocol -------------------------------------------------------------------
@@ -229,7 +232,7 @@ class LimsSimulation:
             load_changed |= name == "load_kg"
             trajectory_changed |= group == "trajectory"
             plant_changed |= group in ("plant truth", "non-idealities", "disturbance", "load")
-            controller_changed |= group in ("joint loop", "cable loop", "differentiator", "adaptation")
+            controller_changed |= name not in self._rig_names and group != "trajectory"
         if load_changed:
             self.dynamics = ElbowDynamics(build_model(self.description, self.params["load_kg"]))
             self.plant.dynamics = self.view.dynamics = self.dynamics
