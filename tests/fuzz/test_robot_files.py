@@ -206,3 +206,19 @@ def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pyte
             captured = capsys.readouterr()
             assert "simulated" not in captured.out, case
             assert_one_line(captured.err, str(path))
+
+
+@pytest.mark.parametrize("robot", ["lims_elbow", "cdsm_3dof"])
+@pytest.mark.parametrize(("urdf", "expected"), [
+    (b"<robot name='x'><link", "not valid XML at line 1"),
+    (b"<robot name='x'><link name='a'/></robot>", "expected a joint named"),
+    (b"<notarobot/>", "expected a <robot name=...> element"),
+    (b"\xff\xfe", "not UTF-8"),
+])
+def test_broken_urdfs_are_one_line(robot: str, urdf: bytes, expected: str, tmp_path: Path,
+                                   capsys: pytest.CaptureFixture[str]) -> None:
+    folder = Path(shutil.copytree(ROBOTS_DIR / robot, tmp_path / robot))
+    path = folder / "robot.yaml"
+    (folder / parse_yaml(path.read_text(encoding="utf-8"))["urdf"]).write_bytes(urdf)
+    assert main(["run", "--robot", robot, "--robot-file", str(path)]) == 2
+    assert_one_line(capsys.readouterr().err, str(path), "urdf:", expected)
