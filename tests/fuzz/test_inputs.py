@@ -103,7 +103,7 @@ def test_random_session_names(tmp_path: Path) -> None:
 
 def test_sessions_show_of_odd_names_is_one_line(sessions_root: Path, capsys: pytest.CaptureFixture[str]) -> None:
     rng = random.Random(SEED)
-    for _ in range(40):
+    for _ in range(15):  # each is a whole CLI start: the store's checks are fuzzed in-process above
         name = _random_name(rng)
         assert main(["sessions", "show", name]) == 2
         captured = capsys.readouterr()

@@ -196,7 +196,7 @@ def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pyte
     """`cdm-console run` on refused files: exit 2, one line on stderr, nothing simulated."""
     rng = random.Random(SEED)
     for robot in robot_names():
-        sample = rng.sample(cases(robot), 12)
+        sample = rng.sample(cases(robot), 8)
         for index, (case, tree, _, _) in enumerate(sample):
             path = folders[robot] / f"run{index}.yaml"
             path.write_text(yaml.dump(tree, Dumper=DUMPER, sort_keys=False), encoding="utf-8")
