@@ -8,6 +8,7 @@ message naming the parameter and its range, and converts values from the declare
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,6 +26,8 @@ UNIT_TO_SI: dict[str, float] = {
     "N·m/rad": 1.0,
     "N·m·s/rad": 1.0,
     "N·s/m": 1.0,
+    "N·s": 1.0,
+    "m/s²": 1.0,
     "mm/s": 1e-3,
     "m/s": 1.0,
     "m/rad": 1.0,
@@ -45,6 +48,46 @@ UNIT_TO_SI: dict[str, float] = {
 
 class ParamError(ValueError):
     """A parameter name or value was refused; the message says which and why."""
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A condition between declared parameters (e.g. T_min < T_max), declared once on a `Param`.
+
+    Every `ParamSet` holding all of `names` checks it whenever values are set: `--set`, sliders,
+    robot-file presets and studies alike.
+    """
+
+    names: tuple[str, ...]
+    holds: Callable[..., bool] = field(compare=False, repr=False)
+    """Called with the values (declared units) of `names`, in order."""
+    text: str = ""
+    """The condition in words, e.g. 'T_min < T_max'."""
+
+    def check(self, values: Mapping[str, Any], units: Mapping[str, str]) -> None:
+        """Raise `ParamError` naming the condition and the values when it does not hold."""
+        args = [values[name] for name in self.names]
+        if not self.holds(*args):
+            given = ", ".join(f"{name} = {_shown(values[name])} {units[name]}".rstrip() for name in self.names)
+            raise ParamError(f"{given}: expected {self.text}")
+
+
+#: Numbers as written on a command line or in a form: digits, one point, an exponent; no '1_0', no '0x10'
+#: (Python's int() and float() accept both). 'inf' and 'nan' pass here and are refused as not finite.
+_FLOAT_TEXT = re.compile(r"[-+]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|inf|infinity|nan)", re.IGNORECASE)
+_INT_TEXT = re.compile(r"[-+]?\d+")
+
+
+def _plain_number(text: str, pattern: re.Pattern[str]) -> str:
+    """`text` stripped, if it is a plain number; else ValueError."""
+    text = text.strip()
+    if not pattern.fullmatch(text) or not text.isascii():
+        raise ValueError(text)
+    return text
+
+
+def _shown(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 @dataclass(frozen=True)
@@ -75,6 +118,8 @@ class Param:
     """Whether a change applies at the next control tick (False: on the next reset)."""
     validator: Callable[[str], None] | None = field(default=None, compare=False, repr=False)
     """Extra check of a free-text value; raises ParamError with the reason."""
+    relations: tuple[Relation, ...] = field(default=(), compare=False)
+    """Conditions between this parameter and others, checked by every ParamSet that holds them all."""
 
     def __post_init__(self) -> None:
         if self.unit not in UNIT_TO_SI:
@@ -114,9 +159,9 @@ class Param:
             elif kind in ("choice", "text"):
                 value = text.strip()
             elif kind == "int":
-                value = int(text)
+                value = int(_plain_number(text, _INT_TEXT))
             else:
-                value = float(text)
+                value = float(_plain_number(text, _FLOAT_TEXT))
         except ValueError:
             raise ParamError(f"{self.name}: {text!r} is not a valid {kind}; expected {self.range_text()}") from None
         return self.validate(value)
@@ -140,6 +185,8 @@ class Param:
             return value
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ParamError(f"{self.name}: expected a number in {self.range_text()}, got {value!r}")
+        if isinstance(value, int) and abs(value) > 2**63:  # math.isfinite would overflow on it
+            raise ParamError(f"{self.name}: {len(str(value))}-digit integer is out of range {self.range_text()}")
         if not math.isfinite(value):
             raise ParamError(f"{self.name}: {value!r} is not finite; expected {self.range_text()}")
         if kind == "int" and int(value) != value:
@@ -186,8 +233,20 @@ class ParamSet:
             declarations[p.name] = p
         result = cls(declarations, {name: p.default for name, p in declarations.items()})
         for name, value in (overrides or {}).items():
-            result.set(name, value)
+            result.values[name] = result._validated(name, value)
+        result.check_relations(result.values)
         return result
+
+    def relations(self) -> list[Relation]:
+        """The relations whose parameters are all in this set."""
+        return [r for p in self.declarations.values() for r in p.relations
+                if all(name in self.declarations for name in r.names)]
+
+    def check_relations(self, values: Mapping[str, Any]) -> None:
+        """Raise `ParamError` for the first relation `values` break."""
+        units = {name: p.unit for name, p in self.declarations.items()}
+        for relation in self.relations():
+            relation.check(values, units)
 
     def __contains__(self, name: object) -> bool:
         return name in self.declarations
@@ -208,8 +267,16 @@ class ParamSet:
             known = ", ".join(sorted(self.declarations))
             raise ParamError(f"unknown parameter {name!r}; known: {known}") from None
 
-    def checked(self, name: str, value: Any) -> Any:
-        """The value `set` would store (text is parsed for numbers and flags); stores nothing."""
+    def checked(self, name: str, value: Any, pending: Mapping[str, Any] | None = None) -> Any:
+        """The value `set` would store (text is parsed for numbers and flags); stores nothing.
+
+        Relations are checked with the current values, changes still `pending`, and this one.
+        """
+        stored = self._validated(name, value)
+        self.check_relations({**self.values, **(pending or {}), name: stored})
+        return stored
+
+    def _validated(self, name: str, value: Any) -> Any:
         decl = self.declaration(name)
         if isinstance(value, str) and decl.kind not in ("choice", "text"):
             return decl.parse(value)
@@ -231,6 +298,14 @@ class ParamSet:
     def as_dict(self) -> dict[str, Any]:
         """Plain copy of the values (declared units)."""
         return dict(self.values)
+
+
+def file_param(field: str, *args: Any, **kwargs: Any) -> Param:
+    """A `Param` whose default is the robot file's `field`: a default out of range is that field's error."""
+    try:
+        return Param(*args, **kwargs)
+    except ParamError as exc:
+        raise ParamError(f"{field}: {exc}") from None
 
 
 def parse_assignments(assignments: Iterable[str]) -> dict[str, str]:

@@ -6,8 +6,9 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+from cdm_console.model.robot_file import RobotFileError
 from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description
-from cdm_console.params import Param, ParamSet, require_choice
+from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
 
@@ -31,7 +32,10 @@ class ZylonKit:
     def with_robot_file(self, robot_file: Path) -> ZylonKit:
         """The same kit reading another robot file (validated now)."""
         kit = ZylonKit(Path(robot_file))
-        _ = kit.description
+        try:
+            kit.declared_params(kit.default_experiment, kit.default_controller)
+        except ParamError as exc:
+            raise RobotFileError(f"{robot_file}: {exc}") from None
         return kit
 
     @cached_property
