@@ -99,7 +99,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         reference = _process("cdm_console.bench.reference")
         figures = json.loads(reference["stdout"])
         sim_s, wall, cpu = exp1_loop
-        print(f"\nLIMS Exp 1 loop (proposed, no load): {sim_s / wall:.1f}x real time; the independent numpy reference "
+        print(f"\nLIMS Exp 1 loop (proposed, 0 kg): {sim_s / wall:.1f}x real time; the independent numpy reference "
               f"(bench/reference.py) {figures['sim_s'] / figures['loop_s']:.1f}x; loop {figures['loop_s'] / wall:.1f}x "
               f"faster by wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time "
               f"(reference MAE {figures['mae_deg']:.6f} deg)")
