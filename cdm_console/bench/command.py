@@ -99,10 +99,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
         reference = _process("cdm_console.bench.reference")
         figures = json.loads(reference["stdout"])
         sim_s, wall, cpu = exp1_loop
-        print(f"\nLIMS Exp 1 loop (proposed, 0 kg): {sim_s / wall:.1f}x real time; the independent numpy reference "
-              f"(bench/reference.py) {figures['sim_s'] / figures['loop_s']:.1f}x; loop {figures['loop_s'] / wall:.1f}x "
-              f"faster by wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time "
-              f"(reference MAE {figures['mae_deg']:.6f} deg)")
+        ref_sim = figures["sim_s"]
+        print(f"\nLIMS Exp 1 loop (proposed, 0 kg): {sim_s / wall:.1f}x real time by wall, {sim_s / cpu:.1f}x by CPU; "
+              f"the independent numpy reference (bench/reference.py) {ref_sim / figures['loop_s']:.1f}x by wall, "
+              f"{ref_sim / figures['loop_cpu_s']:.1f}x by CPU; the loop is {figures['loop_s'] / wall:.1f}x faster by "
+              f"wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time (reference MAE {figures['mae_deg']:.6f} deg)")
         print(f"  reference whole process: {reference['wall_s']:.2f} s wall, {reference['cpu_s']:.2f} s CPU, "
               f"peak RSS {reference['rss_mb']:.0f} MB")
     print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s}")
