@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import sys
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -23,6 +24,7 @@ from cdm_console.console.history import SignalHistory
 from cdm_console.console.results import RunResult, score
 from cdm_console.params import require_choice
 from cdm_console.registry import RobotKit, get_kit
+from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.simulation import Simulation, Snapshot
 
 
@@ -448,4 +450,7 @@ def _warm_up(sim: Simulation) -> None:
     """
     with contextlib.suppress(Exception):  # reported by the run's own first tick, with the console up
         sim.step()
+    note = cold_cache_note()
+    if note:
+        print(note, file=sys.stderr, flush=True)
     sim.reset()

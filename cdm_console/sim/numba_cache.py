@@ -26,10 +26,14 @@ def compiled_in_this_process() -> list[str]:
     return sorted(names)
 
 
+_reported: set[str] = set()
+
+
 def cold_cache_note() -> str | None:
-    """One line for stderr when this process compiled kernels (a cold cache), else None."""
-    names = compiled_in_this_process()
+    """One line for stderr when this process compiled kernels not reported yet (a cold cache), else None."""
+    names = [n for n in compiled_in_this_process() if n not in _reported]
     if not names:
         return None
+    _reported.update(names)
     return (f"cdm-console: numba cache was cold: compiled {len(names)} kernels in this run "
             f"({', '.join(n.rsplit('.', 1)[-1] for n in names)}); they are cached now, later runs start warm")
