@@ -64,6 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--loops-only", action="store_true",
+                       help="only the experiments' loops (no yardstick, no whole-process runs)")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:

@@ -95,6 +95,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
                     exp1_loop = (sim_s, wall, cpu)
                 print(f"{robot:12s} {experiment:14s} {controller:12s} {sim_s:7.1f} {wall:8.3f} "
                       f"{sim_s / max(wall, 1e-9):8.1f} {cpu:7.3f} {sim_s / max(cpu, 1e-9):9.1f}", flush=True)
+    if args.loops_only:
+        return 0
     if exp1_loop is not None:
         reference = _process("cdm_console.bench.reference")
         figures = json.loads(reference["stdout"])

@@ -121,7 +121,8 @@ def test_every_recorded_column_has_a_unit_in_the_metadata() -> None:
 def test_bench_times_every_controller_of_the_charging_run(capsys) -> None:
     """`cdm-console bench --robot cdsm_3dof --all-controllers`: one line per controller, a real-time
     factor each (the figure itself is a benchmark, never asserted here)."""
-    assert main(["bench", "--robot", "cdsm_3dof", "--all-controllers"]) == 0
-    rows = [line.split() for line in capsys.readouterr().out.splitlines()[1:]]
+    assert main(["bench", "--robot", "cdsm_3dof", "--all-controllers", "--loops-only"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines() if line.startswith("cdsm_3dof ")]
+    rows = [row for row in rows if len(row) == 8]
     assert [row[2] for row in rows] == list(KIT.controllers)
     assert all(row[:2] == ["cdsm_3dof", "charging"] and float(row[3]) == 8.0 and float(row[5]) > 0 for row in rows)
