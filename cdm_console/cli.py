@@ -9,14 +9,17 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from cdm_console import __version__
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
-from cdm_console.registry import get_kit, robot_names
+from cdm_console.registry import check_plugins, get_kit, robot_choices
+from cdm_console.resources import SESSIONS_HELP
 from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
 
@@ -27,11 +30,14 @@ PLUGIN_COMMANDS = (
     "cdm_console.claims.cli",
     "cdm_console.studies.cli",
 )
+TOKEN_ENV, OBSERVER_TOKEN_ENV = "CDM_CONSOLE_TOKEN", "CDM_CONSOLE_OBSERVER_TOKEN"
+"""Environment variables `serve` takes its tokens from when --token / --observer-token are not given."""
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser."""
-    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__)
+    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__, epilog=SESSIONS_HELP + ".")
+    parser.add_argument("--version", action="version", version=f"cdm-console {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     serve = sub.add_parser("serve", help="start the browser console (default)")
@@ -39,7 +45,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve.set_defaults(func=cmd_serve)
 
     run = sub.add_parser("run", help="run an experiment headless and print its metrics")
-    run.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    run.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     run.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     run.add_argument("--experiment", default=None, help="experiment name, or 'all' (with --table)")
     run.add_argument("--controller", default=None)
@@ -53,7 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.set_defaults(func=cmd_run)
 
     params = sub.add_parser("params", help="list every declared parameter of a run")
-    params.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    params.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     params.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     params.add_argument("--controller", default=None)
     params.add_argument("--experiment", default=None)
@@ -61,11 +67,13 @@ def build_parser() -> argparse.ArgumentParser:
     params.set_defaults(func=cmd_params)
 
     bench = sub.add_parser("bench", help="real-time factor of each experiment, a reference and whole processes")
-    bench.add_argument("--robot", action="append", choices=robot_names(), help="robot(s) to time (default: all)")
+    bench.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
     bench.add_argument("--loops-only", action="store_true",
                        help="only the experiments' loops (no yardstick, no whole-process runs)")
+    bench.add_argument("--study", action="store_true",
+                       help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -74,18 +82,32 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_serve_args(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--robot", default="lims_elbow", choices=robot_names())
+    parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)
     parser.add_argument("--controller", default=None)
+    parser.add_argument("--token", default=os.environ.get(TOKEN_ENV) or None,
+                        help=f"operator token (default ${TOKEN_ENV}, or random); required off loopback")
+    parser.add_argument("--observer-token", default=os.environ.get(OBSERVER_TOKEN_ENV) or None,
+                        help=f"observer token, view only (default ${OBSERVER_TOKEN_ENV}, or random)")
+    parser.add_argument("--require-token", action="store_true", help="require the tokens on loopback too")
+    parser.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
+                        help="another web origin allowed to connect (e.g. https://proxy.lab:443; repeatable)")
+    parser.add_argument("--single-operator", action="store_true",
+                        help="one operator tab steers at a time; the others watch until it hands over")
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
     """Start the console and block."""
+    from cdm_console.console.access import AccessControl
     from cdm_console.console.app import serve
 
-    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller)
+    access = AccessControl(args.host, token=args.token, observer_token=args.observer_token,
+                           require_token=args.require_token, allowed_origins=args.allow_origin,
+                           single_operator=args.single_operator)
+    serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller,
+          access=access)
     return 0
 
 
@@ -173,7 +195,13 @@ def cmd_params(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`)."""
+    """Time every experiment, the LIMS yardstick and whole processes (see `cdm_console.bench.command`),
+    or with --study the runs/s of a study grid on 1 and 2 Dask workers."""
+    if args.study:
+        from cdm_console.studies.bench import bench_study
+
+        bench_study()
+        return 0
     from cdm_console.bench.command import cmd_bench as bench
 
     return bench(args)
@@ -183,9 +211,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the `cdm-console` script."""
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help")):
+    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
+    for problem in check_plugins():
+        print(f"cdm-console: {problem}", file=sys.stderr)
     try:
         return args.func(args)
     except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:
