@@ -9,12 +9,13 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from cdm_console.claims import readme
-from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
 from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
 from cdm_console.registry import get_kit, robot_choices, robot_names
+
+if TYPE_CHECKING:
+    from cdm_console.claims.evaluate import ClaimResult
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -38,13 +39,19 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
     path = getattr(kit, "robot_file", None)
     if path is None:
         return ()
+    from cdm_console.claims.evaluate import check_against  # the check expressions: only when claims are read
+
     claims = load_claims(path)
     check_against(claims, kit, str(path))
     return claims
 
 
-def check_robot(robot: str, *, workers: int = 2, progress: Any = print_progress) -> list[ClaimResult]:
-    """Every claim of one robot, judged on its runs (each distinct run computed once)."""
+def check_robot(robot: str, *, workers: int = 2, progress: Any = "print") -> list[ClaimResult]:
+    """Every claim of one robot, judged on its runs (each distinct run computed once); `progress`
+    is called per finished run ("print": a progress bar on stderr)."""
+    from cdm_console.claims.evaluate import judge, needed_runs, print_progress, run_all
+
+    progress = print_progress if progress == "print" else progress
     claims = robot_claims(robot)
     metrics = run_all(robot, needed_runs(claims), workers=workers, progress=progress)
     return [judge(claim, metrics) for claim in claims]
@@ -71,6 +78,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(output))
     if args.write_readme:
+        from cdm_console.claims import readme
+
         readme.write(args.write_readme, everything, {robot: get_kit(robot).title for robot in robots})
     return 0
 
