@@ -73,6 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--loops-only", action="store_true",
+                       help="only the experiments' loops (no yardstick, no whole-process runs)")
     bench.add_argument("--study", action="store_true",
                        help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
