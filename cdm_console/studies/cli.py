@@ -72,10 +72,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     report.add_argument("name")
     report.add_argument("--out", type=Path, help="HTML file (default: the study folder's report.html)")
     report.set_defaults(func=cmd_report)
-    plot = commands.add_parser("plot", help="a study's main figure as PNG; several Monte-Carlo studies overlaid")
+    plot = commands.add_parser("plot", help="a study's main figure as PNG; Monte-Carlo studies' --metric overlaid")
     plot.add_argument("names", nargs="+", metavar="NAME")
     plot.add_argument("--out", type=Path, required=True, help="PNG file")
-    plot.add_argument("--metric", action="append", default=[], help="with several studies: metric(s) to overlay")
+    plot.add_argument("--metric", action="append", default=[], help="Monte-Carlo: metric(s) to draw (repeatable)")
     plot.set_defaults(func=cmd_plot)
 
 
@@ -200,17 +200,17 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    """Write one PNG: a study's first report figure, or several Monte-Carlo studies' histograms overlaid."""
+    """Write one PNG: a study's first report figure, or Monte-Carlo studies' histograms of --metric overlaid."""
     from cdm_console.studies.plots import overlaid_histograms
     from cdm_console.studies.report import figures, paper_values
 
     studies = [(store.load_spec(n), store.load_rows(n)) for n in args.names]
-    if len(studies) == 1:
+    if len(studies) == 1 and not args.metric:
         spec, rows = studies[0]
         fig = figures(spec, rows, summarise(spec, rows).objective)[0]
     else:
         if any(spec.kind != "mc" for spec, _ in studies) or not args.metric:
-            raise StudyError("plot: several studies are overlaid only as Monte-Carlo histograms of --metric NAME")
+            raise StudyError("plot: --metric and several studies need Monte-Carlo studies (histograms of --metric)")
         fig = overlaid_histograms(studies, args.metric, [paper_values(spec) for spec, _ in studies])
     try:
         fig.savefig(args.out, dpi=100)

@@ -95,4 +95,5 @@ def test_plot_overlays_monte_carlo_studies(studies: dict, tmp_path: Path, capsys
     assert main(["study", "plot", "m", "--out", str(out)]) == 0
     assert out.stat().st_size > 1000
     assert main(["study", "plot", "m", "g", "--metric", "mae_deg", "--out", str(out)]) == 2
-    assert "only as Monte-Carlo histograms" in capsys.readouterr().err
+    assert "need Monte-Carlo studies" in capsys.readouterr().err
+    assert main(["study", "plot", "m", "--metric", "mae_deg", "--metric", "tau_hat_max_nm", "--out", str(out)]) == 0
