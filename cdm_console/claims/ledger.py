@@ -23,9 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from cdm_console.claims.expression import Check, ExpressionError, MetricRef, RunRef, parse_check
+from cdm_console.model.robot_file import RobotFileError, load_yaml
 
 REQUIRED = ("id", "claim", "where", "check")
 OPTIONAL = ("value", "paper", "why")
@@ -77,11 +76,9 @@ def claims_from(entries: Any, path: Path) -> tuple[Claim, ...]:
 def load_claims(path: Path) -> tuple[Claim, ...]:
     """The claims of the robot file at `path`."""
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ClaimsError(f"{path}: cannot read: {exc}") from None
-    if not isinstance(data, Mapping):
-        raise ClaimsError(f"{path}: expected a mapping at the top level")
+        data = load_yaml(path)  # the robot-file rules: YAML 1.2 numbers, duplicate keys refused
+    except RobotFileError as exc:
+        raise ClaimsError(str(exc)) from None
     return claims_from(data.get("claims"), path)
 
 

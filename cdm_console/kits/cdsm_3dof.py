@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from cdm_console.control.cdsm.params import CONTROLLERS, declared
+from cdm_console.control.cdsm.params import CONTROLLERS, declared, run_params
 from cdm_console.model.cdsm.description import ROBOT_DIR, CdsmDescription, load_description
-from cdm_console.params import Param, require_choice
+from cdm_console.model.robot_file import RobotFileError
+from cdm_console.params import Param, ParamError, require_choice
 from cdm_console.sim.cdsm.simulation import CdsmSimulation
 
 EXPERIMENTS = ("charging",)
@@ -32,10 +34,24 @@ class CdsmKit:
         _ = kit.description
         return kit
 
-    @property
+    @cached_property
     def description(self) -> CdsmDescription:
-        """The validated robot file (read once per path and process)."""
-        return load_description(self.robot_file)
+        """The validated robot file; each preset is checked against its controller's declarations."""
+        description = load_description(self.robot_file)
+        try:
+            run_params(description)
+        except ParamError as exc:
+            raise RobotFileError(f"{self.robot_file}: {exc}") from None
+        for controller in CONTROLLERS:
+            try:
+                names = {p.name for p in declared(description, controller)}
+            except ParamError as exc:
+                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values: {exc}") from None
+            unknown = sorted(set(description.presets[controller]["values"]) - names)
+            if unknown:
+                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values.{unknown[0]}: "
+                                     "unknown parameter")
+        return description
 
     def _check(self, experiment: str, controller: str) -> None:
         require_choice("experiment", experiment, EXPERIMENTS)
