@@ -105,10 +105,11 @@ def test_the_table_and_the_claims_run_the_same_runs_the_same_way() -> None:
     and every run of the table that a LIMS claim names is the table's own variant."""
     from cdm_console.claims.cli import robot_claims
     from cdm_console.claims.runs import run_metrics
-    from cdm_console.kits.lims_elbow import KIT
+    from cdm_console.kits.lims_elbow import CONTROLLERS, KIT
     from cdm_console.tables import run_job, table_jobs
 
-    table = {(e, c, tuple(sorted(v.items()))) for e, c, v in table_jobs(KIT)}
+    # the shipped controllers' cells: a plug-in controller's cells have no paper claim
+    table = {(e, c, tuple(sorted(v.items()))) for e, c, v in table_jobs(KIT) if c in CONTROLLERS}
     named = {(r.experiment, r.controller, r.variant) for r in needed_runs(robot_claims("lims_elbow"))}
     assert table <= named  # every table cell is checked by at least one claim
     cell = run_job("lims_elbow", "exp5", "pid", {}, "none")

@@ -8,17 +8,17 @@ import pytest
 
 from cdm_console.claims import readme
 from cdm_console.claims.cli import robot_claims
-from cdm_console.registry import robot_names
+from cdm_console.registry import KITS
 
 README = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
 
 
 def test_the_section_lists_exactly_the_ledgers_claims() -> None:
-    ledger = {c.id for robot in robot_names() for c in robot_claims(robot)}
+    ledger = {c.id for robot in sorted(KITS) for c in robot_claims(robot)}
     assert set(readme.rows(README)) == ledger
 
 
-@pytest.mark.parametrize("robot", robot_names())
+@pytest.mark.parametrize("robot", sorted(KITS))  # the shipped robots (a plug-in documents its own)
 def test_each_row_has_the_ledgers_words_and_each_failing_claim_its_why(robot: str) -> None:
     rows, text = readme.rows(README), readme.section(README)
     for claim in robot_claims(robot):
