@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import re
 import time
+from collections.abc import Callable
 
 import pytest
 from playwright.sync_api import Locator, Page
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from cdm_console.console.app import ConsoleApp
 
@@ -28,6 +30,19 @@ def _label(page: Page, text: str) -> Locator:
     return page.locator("label").filter(has_text=re.compile(f"^{re.escape(text)}$")).first
 
 
+def _choose_until(page: Page, label: str, option: str, done: Callable[[], bool]) -> None:
+    """Pick `option` until `done()`: a freshly opened tab may redraw its panel once (as an operator would, retry)."""
+    for _ in range(3):
+        try:
+            _label(page, label).wait_for(timeout=60_000)
+            choose(page, label, option)
+        except PlaywrightTimeout:
+            continue
+        wait_for(done, timeout_s=60)
+        return
+    raise AssertionError(f"could not choose {label} = {option}")
+
+
 def _type(page: Page, label: str, value: str) -> None:
     _, box = slider(page, label)
     box.fill(value)
@@ -36,10 +51,7 @@ def _type(page: Page, label: str, value: str) -> None:
 
 def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: ConsoleApp, page: Page) -> None:
     """One tab, as an operator would: the plug-in controller on the LIMS elbow, then the plug-in robot."""
-    open_tab(page, "Run")
-    _label(page, "Controller").wait_for(timeout=60_000)  # a loaded machine may take a while to fill the panel
-    choose(page, "Controller", "computed_torque")
-    wait_for(lambda: _running(console, "lims_elbow", "computed_torque"), timeout_s=60)
+    _choose_until(page, "Controller", "computed_torque", lambda: _running(console, "lims_elbow", "computed_torque"))
     open_tab(page, "Tune")
     sees(page, "computed_torque · exp1")
     _type(page, "wn [rad/s]", "60")
