@@ -32,4 +32,4 @@ def exporter(fmt: str) -> Exporter:
 
 def export(session: Session, fmt: str, out: Path, *, t_from: float | None = None, t_to: float | None = None) -> int:
     """Write `session` to `out` in format `fmt` ('csv' or 'mcap'); ValueError names the formats."""
-    return exporter(fmt)(session, out, t_from=t_from, t_to=t_to)
+    return exporter(fmt)(session.require_rows("export"), out, t_from=t_from, t_to=t_to)

@@ -2,8 +2,11 @@
 
 Call `update()` every tick or every few ticks. Every 20 ms of sim time it takes the rows recorded
 since its last take (`sim.record(start)`) and a rendered frame (`sim.snapshot()`); whenever half a
-second of sim time or of wall time has gathered it writes them as a chunk, so a killed process
-loses at most the last half second. On other ticks it only reads `sim.t`. A reset of the run
+second of sim time or of wall time has gathered it takes the rows up to now and writes them as a
+chunk. A killed process therefore loses less than 0.5 s plus the sim time between two `update()`
+calls (one control tick for `run --save`, which updates every tick; one rendered frame's worth in
+the console): the flush happens at the first update at least 0.5 s after the last one, and each
+chunk ends at the row of its update. On other ticks it only reads `sim.t`. A reset of the run
 (time going back, or the record no longer holding the last row taken) ends the session.
 `close()` takes and writes the rest and marks the session complete.
 """
@@ -57,13 +60,15 @@ class SessionWriter:
         self.flush_interval_s = flush_interval_s
         self.frame_interval_s = frame_interval_s
         self.closed = False
+        self.discarded = False
+        """Set by `close` when nothing was recorded: the session folder is removed, not kept empty."""
         self._row_next = len(sim.record(0).get("t", ()))  # the next sim row to take
         self._rows_written = 0
         self._pending: list[dict[str, np.ndarray]] = []
         self._last_row: dict[str, np.ndarray] | None = None
         self._change_next = len(sim.param_changes())
         self._frames = FrameBuffer()
-        self._last_take_t = -np.inf
+        self._last_frame_t = -np.inf
         self._chunk_index = 0
         self._last_flush_wall = time.monotonic()
         self._last_flush_t = sim.t
@@ -135,13 +140,17 @@ class SessionWriter:
             self._finish(True, "reset")
             return
         self.t_seen = t
-        if t - self._last_take_t >= self.frame_interval_s - 1e-12:
+        frame_due = t - self._last_frame_t >= self.frame_interval_s - 1e-12
+        flush_due = (t - self._last_flush_t >= self.flush_interval_s
+                     or time.monotonic() - self._last_flush_wall >= self.flush_interval_s)
+        if frame_due or flush_due:  # a chunk holds every row up to now, not only up to the last frame
             if not self._take():
                 self._finish(True, "reset")
                 return
-            self._frames.append(self.sim.snapshot())
-        due_sim = t - self._last_flush_t >= self.flush_interval_s
-        if due_sim or time.monotonic() - self._last_flush_wall >= self.flush_interval_s:
+            if frame_due:  # frames keep their own 20 ms cadence, whatever the chunks do
+                self._frames.append(self.sim.snapshot())
+                self._last_frame_t = t
+        if flush_due:
             self.flush()
 
     def _take(self) -> bool:
@@ -163,7 +172,6 @@ class SessionWriter:
             self._pending.append(rows)
             self._row_next += n
             self._last_row = {k: v[-1:] for k, v in rows.items()}
-        self._last_take_t = self.sim.t
         return True
 
     def flush(self) -> None:
@@ -195,9 +203,15 @@ class SessionWriter:
         return entry if by is None else {**entry, "by": plain(by)}
 
     def close(self, complete: bool = True, *, ended_by: str = "close") -> Path:
-        """Take the last rows, write them and finish the metadata; returns the session folder."""
+        """Take the last rows, write them and finish the metadata; returns the session folder.
+
+        A session that recorded no row is removed instead (`discarded`): an empty session is not a record.
+        """
         if not self.closed:
             self._finish(complete, ended_by if self._take() else "reset")
+            if self._rows_written == 0:
+                shutil.rmtree(self.path, ignore_errors=True)
+                self.discarded = True
         return self.path
 
     def _finish(self, complete: bool, ended_by: str) -> None:

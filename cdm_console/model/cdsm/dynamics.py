@@ -12,7 +12,9 @@ import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
 from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, N_PARAMS
+from cdm_console.model.cdsm.urdf import JOINT_NAMES
 from cdm_console.model.robot_file import RobotFileError
+from cdm_console.model.urdf_file import read_urdf_model
 
 URDF_TOLERANCE = 1e-5
 """Relative agreement required between URDF and robot file (the URDF keeps 6 significant digits)."""
@@ -20,9 +22,7 @@ URDF_TOLERANCE = 1e-5
 
 def build_model(desc: CdsmDescription) -> pin.Model:
     """Pinocchio model of the three links, arm in the world's x-z plane, gravity -z."""
-    if not desc.urdf_path.is_file():
-        raise RobotFileError(f"{desc.file}: urdf: file {desc.urdf_path} not found")
-    model = pin.buildModelFromXML(desc.urdf_path.read_text(encoding="utf-8"))
+    model = read_urdf_model(desc.urdf_path, desc.file, JOINT_NAMES)
     model.gravity.linear = np.array([0.0, 0.0, -GRAVITY_M_S2])
     _check_urdf_matches(desc, model)
     return model
