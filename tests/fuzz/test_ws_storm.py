@@ -37,7 +37,7 @@ ODD = [math.nan, math.inf, -math.inf, 1e308, -1e308, 2**63, -2**63, -1, 0, "", "
 def console(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[ConsoleApp]:
     """A running console on the pendulum, its sessions in a private folder."""
     monkeypatch.setenv("CDM_CONSOLE_SESSIONS", str(tmp_path / "sessions"))
-    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum", "pendulum2"], quiet_s=0.05,
+    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum", "pendulum2"], apply_interval_s=0.05,
                      start_paused=False).start()
     yield app
     app.stop()
@@ -150,6 +150,5 @@ def test_a_storm_cannot_stop_stall_or_corrupt_the_run(console: ConsoleApp, capfd
     # their refusals on the notice line, never raise into the log
     ours = [line.strip() for line in capfd.readouterr().err.splitlines()
             if line.strip().startswith("File") and "cdm_console" in line]
-    if ours:
-        pytest.xfail(f"issue 13's guard for every GUI callback has not landed: {len(ours)} traceback frames of "
-                     f"console callbacks in the server log, e.g. {ours[0]}")
+    assert not ours, (f"{len(ours)} traceback frames of console callbacks in the server log, e.g. {ours[0]}"
+                      if ours else "")
