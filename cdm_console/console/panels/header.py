@@ -4,6 +4,7 @@ tension legend and the notice line where refusals and errors are reported."""
 from __future__ import annotations
 
 import html
+import math
 
 import viser
 
@@ -36,6 +37,10 @@ def gauge_html(gauge: GaugeView) -> str:
     def at(x: float) -> float:
         return 100.0 * (min(max(x, -span), span) + span) / (2.0 * span)
 
+    if not math.isfinite(gauge.value):  # no reading yet (a paused run at t = 0): neither inside nor out
+        return (f'<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
+                f"<b>{html.escape(gauge.label)}</b> {html.escape(gauge.unit)}: no reading yet "
+                f"[{gauge.low:+.2f}, {gauge.high:+.2f}]</div>")
     inside = gauge.low <= gauge.value <= gauge.high
     colour = "#2b8a3e" if inside else "#e03131"
     state = "within bounds" if inside else "OUT OF BOUNDS"
