@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from cdm_console.registry import get_kit, robot_names
+from cdm_console.registry import KITS, get_kit
 from cdm_console.studies.evaluate import evaluate
 from cdm_console.studies.points import planned_points
 from cdm_console.studies.spec import Axis, StudySpec, Tuning, parse_axis, validated
@@ -28,7 +28,7 @@ def test_grid_is_row_major_over_the_axes() -> None:
     assert points[3][1]["tau_m"] == 5.0 and points[3][1]["kbar"] == 30.0
 
 
-@pytest.mark.parametrize("robot", robot_names())
+@pytest.mark.parametrize("robot", sorted(KITS))  # the shipped robots (each ships its uncertainty file)
 def test_every_robot_declares_draws_of_its_own_parameters(robot: str) -> None:
     kit = get_kit(robot)
     spec = validated(StudySpec("m", "mc", robot, kit.default_experiment, kit.default_controller, draws=3, seed=7))
