@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -65,6 +66,14 @@ def prepare(spec: StudySpec, root: str | Path | None = None) -> dict[int, dict[s
     return {}
 
 
+def check_metric_names(spec: StudySpec, row: dict[str, Any]) -> None:
+    """Refuse an objective or constraint naming a metric the runs do not report (known once one has run)."""
+    reported = sorted(k.removeprefix("metric.") for k in row if k.startswith("metric."))
+    for field, name in (("objective", spec.objective), *(("constraint", c.metric) for c in spec.constraints)):
+        if name and name not in reported:
+            raise StudyError(f"{field}: unknown metric {name!r}; the runs report: {', '.join(reported)}")
+
+
 class Recorder:
     """Collects the study's rows and stores them as they arrive."""
 
@@ -72,9 +81,13 @@ class Recorder:
                  on_row: RowCallback | None) -> None:
         self.spec, self.rows, self.total, self.root, self.on_row = spec, rows, total, root, on_row
         self._saved = 0.0
+        self._named_checked = False
 
     def add(self, row: dict[str, Any]) -> None:
         """Keep one flat row, store the table (at most every SAVE_INTERVAL_S), tell the callback."""
+        if row["status"] == "ok" and not self._named_checked:
+            check_metric_names(self.spec, row)
+            self._named_checked = True
         self.rows[row["run"]] = row
         if time.monotonic() - self._saved >= SAVE_INTERVAL_S:
             self.flush()
@@ -111,6 +124,9 @@ def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dic
         client.cancel(list(futures))
         recorder.flush()
         raise StudyInterrupted from None
+    except StudyError:
+        client.cancel(list(futures))
+        raise
     recorder.flush()
     return [recorder.rows[run] for run, _ in points]
 
@@ -119,7 +135,19 @@ def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None
               on_row: RowCallback | None = None, stop: threading.Event | None = None) -> list[dict[str, Any]]:
     """Run a validated study (resuming a stored one); returns every row, by run."""
     rows = prepare(spec, root)
+    new = not rows and not (study_dir(spec.name, root) / SPEC_FILE).is_file()
     save_spec(spec, root)
+    try:
+        _run(spec, client, rows, root, on_row, stop)
+    except StudyError:
+        if new:  # a spec refused once its first run reported: leave nothing behind
+            shutil.rmtree(study_dir(spec.name, root), ignore_errors=True)
+        raise
+    return [rows[run] for run in sorted(rows)]
+
+
+def _run(spec: StudySpec, client: Client, rows: dict[int, dict[str, Any]], root: str | Path | None,
+         on_row: RowCallback | None, stop: threading.Event | None) -> None:
     if spec.kind == "tune":
         from cdm_console.studies.tune import tune
 
@@ -129,5 +157,4 @@ def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None
         planned = planned_points(spec)
         recorder = Recorder(spec, rows, len(planned), root, on_row)
         evaluate_points(client, spec, [(run, values) for run, values in planned if run not in rows], recorder, stop)
-    return [rows[run] for run in sorted(rows)]
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 
 from cdm_console.registry import KITS, get_kit
+from cdm_console.studies.engine import check_metric_names
 from cdm_console.studies.evaluate import evaluate
 from cdm_console.studies.points import planned_points
-from cdm_console.studies.spec import Axis, StudySpec, Tuning, parse_axis, validated
+from cdm_console.studies.spec import Axis, Constraint, StudyError, StudySpec, Tuning, parse_axis, validated
 from cdm_console.studies.store import flatten
 from cdm_console.studies.tune import tune
 from cdm_console.studies.uncertainty import load_uncertainty
@@ -62,3 +63,12 @@ def test_tuning_asks_do_not_depend_on_how_a_batch_is_run() -> None:
     assert first[0]["param.A"] == 766.6 and first[0]["param.B"] == 9.43  # run 0: the paper's gains
     assert [(r["param.A"], r["metric.mae_deg"]) for _, r in sorted(first.items())] == \
            [(r["param.A"], r["metric.mae_deg"]) for _, r in sorted(second.items())]
+
+
+def test_unknown_metric_is_refused_once_a_run_reports() -> None:
+    spec = StudySpec("s", "grid", "lims_elbow", "exp2", "proposed", objective="mae_degs",
+                     constraints=(Constraint.parse("tau_exceed_s == 0"),))
+    row = {"run": 0, "status": "ok", "metric.mae_deg": 0.1, "metric.tau_exceed_s": 0.0}
+    with pytest.raises(StudyError, match=r"^objective: unknown metric 'mae_degs'; the runs report: mae_deg, tau_"):
+        check_metric_names(spec, row)
+    check_metric_names(StudySpec(**{**spec.__dict__, "objective": "mae_deg"}), row)
