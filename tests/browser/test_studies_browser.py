@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 from console.conftest import wait_until
@@ -17,7 +18,7 @@ from cdm_console.console.app import ConsoleApp
 from cdm_console.studies import store
 
 from .conftest import VIEWPORT
-from .operator import choose, open_console, open_tab
+from .operator import choose, clear_notifications, open_console, open_tab
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]
 
@@ -42,7 +43,8 @@ def fill(page, label: str, text: str) -> None:
     row.locator("input").press("Enter")
 
 
-def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, browser: Browser) -> None:
+def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, browser: Browser,
+                                                   screenshots: Path) -> None:
     app = studies_console
     tab = app.studies
     page = open_console(browser, app, VIEWPORT)
@@ -67,6 +69,8 @@ def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, 
     spec = store.load_spec(tab.spec.name)
     assert [a.name for a in spec.axes] == ["tau_m", "kbar"] and spec.experiment == "exp2"
     assert len(store.load_rows(tab.spec.name)) == 6
+    clear_notifications(page)
+    page.screenshot(path=str(screenshots / "console-studies.png"))
 
     # click the cell tau_m = 5, kbar = 60: the live run (running again, looping) takes both values
     app.runtime.loop_at_end = True
