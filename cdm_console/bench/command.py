@@ -95,14 +95,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
                     exp1_loop = (sim_s, wall, cpu)
                 print(f"{robot:12s} {experiment:14s} {controller:12s} {sim_s:7.1f} {wall:8.3f} "
                       f"{sim_s / max(wall, 1e-9):8.1f} {cpu:7.3f} {sim_s / max(cpu, 1e-9):9.1f}", flush=True)
+    if args.loops_only:
+        return 0
     if exp1_loop is not None:
         reference = _process("cdm_console.bench.reference")
         figures = json.loads(reference["stdout"])
         sim_s, wall, cpu = exp1_loop
-        print(f"\nLIMS Exp 1 loop (proposed, no load): {sim_s / wall:.1f}x real time; the independent numpy reference "
-              f"(bench/reference.py) {figures['sim_s'] / figures['loop_s']:.1f}x; loop {figures['loop_s'] / wall:.1f}x "
-              f"faster by wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time "
-              f"(reference MAE {figures['mae_deg']:.6f} deg)")
+        ref_sim = figures["sim_s"]
+        print(f"\nLIMS Exp 1 loop (proposed, 0 kg): {sim_s / wall:.1f}x real time by wall, {sim_s / cpu:.1f}x by CPU; "
+              f"the independent numpy reference (bench/reference.py) {ref_sim / figures['loop_s']:.1f}x by wall, "
+              f"{ref_sim / figures['loop_cpu_s']:.1f}x by CPU; the loop is {figures['loop_s'] / wall:.1f}x faster by "
+              f"wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time (reference MAE {figures['mae_deg']:.6f} deg)")
         print(f"  reference whole process: {reference['wall_s']:.2f} s wall, {reference['cpu_s']:.2f} s CPU, "
               f"peak RSS {reference['rss_mb']:.0f} MB")
     print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s}")

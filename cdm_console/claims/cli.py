@@ -10,12 +10,13 @@ import argparse
 import json
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from cdm_console.claims import readme
-from cdm_console.claims.evaluate import ClaimResult, check_against, judge, needed_runs, print_progress, run_all
 from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
-from cdm_console.registry import get_kit, robot_choices, robot_names
+from cdm_console.registry import KITS, get_kit, robot_choices, robot_names
+
+if TYPE_CHECKING:
+    from cdm_console.claims.evaluate import ClaimResult
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -25,8 +26,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON list of results")
     parser.add_argument("--workers", type=int, default=2, help="parallel processes (default 2)")
     parser.add_argument("--write-readme", type=Path, metavar="README",
-                        help="also rewrite the claims section of this README (all robots)")
+                        help="also rewrite the claims section of this README (the robots that ship with it)")
     parser.set_defaults(func=cmd_claims)
+
+
+def shipped_robots() -> list[str]:
+    """The robots of this repository (the README's); plug-in robots document their claims themselves."""
+    return sorted(KITS)
 
 
 def robot_claims(robot: str) -> tuple[Claim, ...]:
@@ -39,6 +45,8 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
     path = getattr(kit, "robot_file", None)
     if path is None:
         return ()
+    from cdm_console.claims.evaluate import check_against  # the check expressions: only when claims are read
+
     claims = load_claims(path)
     check_against(claims, kit, str(path))
     return tuple(with_paper_number(claim, kit, str(path)) for claim in claims)
@@ -56,8 +64,12 @@ def with_paper_number(claim: Claim, kit: Any, where: str) -> Claim:
     return replace(claim, paper=number)
 
 
-def check_robot(robot: str, *, workers: int = 2, progress: Any = print_progress) -> list[ClaimResult]:
-    """Every claim of one robot, judged on its runs (each distinct run computed once)."""
+def check_robot(robot: str, *, workers: int = 2, progress: Any = "print") -> list[ClaimResult]:
+    """Every claim of one robot, judged on its runs (each distinct run computed once); `progress`
+    is called per finished run ("print": a progress bar on stderr)."""
+    from cdm_console.claims.evaluate import judge, needed_runs, print_progress, run_all
+
+    progress = print_progress if progress == "print" else progress
     claims = robot_claims(robot)
     metrics = run_all(robot, needed_runs(claims), workers=workers, progress=progress)
     return [judge(claim, metrics) for claim in claims]
@@ -69,8 +81,10 @@ def cmd_claims(args: argparse.Namespace) -> int:
         raise ClaimsError(f"--workers: expected at least 1, got {args.workers}")
     output = []
     robots = args.robot or robot_names()
-    if args.write_readme and args.robot:
-        raise ClaimsError("--write-readme: the README lists every robot's claims; leave out --robot")
+    if args.write_readme:
+        if args.robot:
+            raise ClaimsError("--write-readme: the README lists every shipped robot's claims; leave out --robot")
+        robots = shipped_robots()
     everything = {}
     for robot in robots:
         results = everything[robot] = check_robot(robot, workers=args.workers)
@@ -84,6 +98,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(output))
     if args.write_readme:
+        from cdm_console.claims import readme
+
         readme.write(args.write_readme, everything, {robot: get_kit(robot).title for robot in robots})
     return 0
 

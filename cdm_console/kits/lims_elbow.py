@@ -53,8 +53,39 @@ class LimsKit:
 
     @cached_property
     def description(self) -> LimsDescription:
-        """The validated robot file."""
-        return load_lims_description(self.robot_file)
+        """The validated robot file: its schema, then every experiment's runs against the declarations."""
+        description = load_lims_description(self.robot_file)
+        for name in description.controller_presets:
+            if name not in CONTROLLERS:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}: unknown controller; "
+                                     f"available: {', '.join(CONTROLLERS)}")
+        for name, entry in description.experiments.items():
+            for controller in entry.get("controllers") or CONTROLLERS:
+                if controller not in CONTROLLERS:
+                    raise RobotFileError(f"{self.robot_file}: experiments.{name}.controllers: unknown controller "
+                                         f"{controller!r}; available: {', '.join(CONTROLLERS)}")
+                self._check_variants(description, name, controller)
+            for metric, by_controller in (entry.get("paper") or {}).items():
+                for controller in by_controller:
+                    if controller not in CONTROLLERS:
+                        raise RobotFileError(f"{self.robot_file}: experiments.{name}.paper.{metric}.{controller}: "
+                                             f"unknown controller; available: {', '.join(CONTROLLERS)}")
+        return description
+
+    def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:
+        """Every variant of `experiment` gives `controller` a valid, consistent parameter set."""
+        preset = (description.controller_presets.get(controller) or {}).get("values", {})
+        declared = self._declare(description, controller, CONTROLLERS[controller][1], preset, experiment)
+        names = {p.name for p in declared}
+        for index, variant in enumerate(description.experiments[experiment].get("variants") or [{}]):
+            unknown = [k for k in variant if k not in names and not self._declared_anywhere(k)]
+            if unknown:
+                raise RobotFileError(f"{self.robot_file}: experiments.{experiment}.variants[{index}].{unknown[0]}: "
+                                     "unknown parameter")
+            try:
+                ParamSet.of(declared, {k: v for k, v in variant.items() if k in names})
+            except ParamError as exc:
+                raise RobotFileError(f"{self.robot_file}: experiments.{experiment}.variants[{index}]: {exc}") from None
 
     @cached_property
     def plugin_controllers(self) -> dict[str, ControllerPlugin]:
@@ -107,13 +138,14 @@ class LimsKit:
     def declared_params(self, experiment: str, controller: str) -> list[Param]:
         """Rig, trajectory and controller parameters, defaults from the presets and the experiment."""
         _, params, preset = self._controller(controller)
-        return self._declare(controller, params, preset, experiment)
+        require_choice("experiment", experiment, self.experiments)
+        return self._declare(self.description, controller, params, preset, experiment)
 
-    def _declare(self, controller: str, params: tuple[Param, ...], preset: dict[str, Any],
-                 experiment: str) -> list[Param]:
+    def _declare(self, description: LimsDescription, controller: str, params: tuple[Param, ...],
+                 preset: dict[str, Any], experiment: str) -> list[Param]:
         """Rig, trajectory and `params`, defaults from `preset`, the experiment's values and its first variant."""
-        declared = {p.name: p for p in (*rig_params(self.description), *TRAJECTORY_PARAMS, *params)}
-        entry = self.experiment(experiment)
+        declared = {p.name: p for p in (*rig_params(description), *TRAJECTORY_PARAMS, *params)}
+        entry = description.experiments[experiment]
         variants = entry.get("variants") or [{}]
         layers = (
             (f"controllers.{controller}.values", preset, True),
@@ -175,9 +207,7 @@ class LimsKit:
         calibration: str = "none",
     ) -> LimsSimulation:
         """A run ready to step."""
-        params = ParamSet.of(self.declared_params(experiment, controller))
-        for name, value in (overrides or {}).items():
-            params.set(name, value)
+        params = ParamSet.of(self.declared_params(experiment, controller), overrides)
         factory = self._controller(controller)[0]
         return LimsSimulation(
             self.description, factory, controller, experiment, params,

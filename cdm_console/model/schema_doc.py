@@ -1,7 +1,8 @@
 """The robot-file reference (docs/robot-files.md), generated from the loaders' schemas.
 
-Every field a loader's `SCHEMA` declares is listed with what it expects (dimension, accepted
-units, sign) and the shipped robot file's value and source, which say what it means. A robot
+Every field a loader's `SCHEMA` declares (`schema_fields`) is listed with what it expects (type;
+for a quantity its dimension, accepted units and range) and the shipped robot file's value and
+source, which say what it means; entries by name appear as `<name>`, list items as `[]`. A robot
 whose loader declares no schema yet is named as such. A test keeps the document current:
 
     python -m cdm_console.model.schema_doc > docs/robot-files.md
@@ -10,10 +11,9 @@ whose loader declares no schema yet is named as such. A test keeps the document 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Iterator, Mapping
 from typing import Any
 
-from cdm_console.model.robot_file import Quantity, Scalar, expectation, load_yaml
+from cdm_console.model.robot_file import load_yaml, schema_fields
 from cdm_console.resources import ROBOTS_DIR
 
 #: Shipped robot -> the module of its robot-file loader.
@@ -28,21 +28,17 @@ HEADER = """# Robot-file reference
 Generated from the loaders' schemas by `python -m cdm_console.model.schema_doc > docs/robot-files.md`;
 `tests/test_docs.py` fails when it is out of date. A robot file is `robots/<name>/robot.yaml`.
 A physical number is written `{value: 31, unit: mm, source: "Appendix"}` and converted to SI on
-load; *expects* gives the dimension, the accepted units and the sign; *shipped* is the value in the
-shipped file, whose `source` says where it comes from and so what it means. Unknown and missing keys
-are refused with one line naming the file, the field and what was expected.
+load; *expects* gives the type, or the dimension, the accepted units and the range (in SI); *shipped*
+is the value in the shipped file, whose `source` says where it comes from and so what it means.
+`<name>` stands for any entry of a mapping by name, `[]` for any item of a list. Unknown, missing
+and duplicate keys, values out of range and broken relations between fields (listed with each
+section's checks in its loader) are refused with one line naming the file, the field and what was
+expected.
 """
 
 
-def _fields(schema: Mapping[str, Any], prefix: str = "") -> Iterator[tuple[str, Any]]:
-    for key, spec in schema.items():
-        if isinstance(spec, (Quantity, Scalar)):
-            yield f"{prefix}{key}", spec
-        else:
-            yield from _fields(spec, f"{prefix}{key}.")
-
-
 def _shipped(data: Any, path: str) -> Any:
+    """The shipped file's entry at `path` (None where the path is a template: `<name>`, `[]`)."""
     for part in path.split("."):
         if not isinstance(data, dict) or part not in data:
             return None
@@ -54,17 +50,26 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
-def _row(path: str, spec: Any, value: Any) -> str:
-    optional = " (optional)" if getattr(spec, "optional", False) else ""
-    expects = expectation(spec) + optional
-    if isinstance(spec, Quantity) and isinstance(value, dict):
-        shipped = f"{value.get('value')} {value.get('unit')}"
-        meaning = str(value.get("source", "")) + (f" ({value['note']})" if value.get("note") else "")
-    elif isinstance(value, (dict, list)):
-        shipped, meaning = f"{type(value).__name__} of {len(value)}", ""
+def _expects(field: dict[str, Any]) -> str:
+    """What the field accepts, in words: a quantity's units and range, another field's type and bounds."""
+    if field["type"].startswith("quantity"):
+        value = "value: [numbers]" if field["type"] == "quantity list" else "value"
+        text = f"{{{value}, unit: {' or '.join(field['units'])}, source}} ({field['dimension']} {field['range']})"
     else:
-        shipped, meaning = ("-" if value is None else str(value)), ""
-    return f"| `{path}` | {_cell(expects)} | {_cell(shipped)} | {_cell(meaning)} |"
+        text = field["type"] + (f", {field['range']}" if field["range"] else "")
+    return text + ("" if field["required"] else " (optional)")
+
+
+def _row(field: dict[str, Any], value: Any) -> str:
+    if field["type"].startswith("quantity") and isinstance(value, dict):
+        shipped = f"{value.get('value')} {value.get('unit')}"
+        source = str(value.get("source", "")) + (f" ({value['note']})" if value.get("note") else "")
+        meaning = "; ".join(part for part in (field["description"], source) if part)
+    elif isinstance(value, (dict, list)):
+        shipped, meaning = f"{type(value).__name__} of {len(value)}", field["description"]
+    else:
+        shipped, meaning = ("-" if value is None else str(value)), field["description"]
+    return f"| `{field['path']}` | {_cell(_expects(field))} | {_cell(shipped)} | {_cell(meaning)} |"
 
 
 def render() -> str:
@@ -78,7 +83,7 @@ def render() -> str:
             continue
         data = load_yaml(ROBOTS_DIR / robot / "robot.yaml")
         parts.append("| field | expects | shipped | source / meaning |\n| --- | --- | --- | --- |")
-        parts.extend(_row(path, spec, _shipped(data, path)) for path, spec in _fields(schema))
+        parts.extend(_row(field, _shipped(data, field["path"])) for field in schema_fields(schema))
     return "\n".join(parts) + "\n"
 
 

@@ -127,7 +127,9 @@ def test_existing_name_needs_force(recorded, root: Path) -> None:
     recorded_again = FakeSim(0.1)
     writer = SessionWriter.open(recorded_again, "run1", root=root, force=True)
     writer.close()
-    assert len(load_session("run1", root).t) == 0
+    assert writer.discarded  # it recorded no row: not kept as an empty "complete" session
+    with pytest.raises(SessionError, match="no session named 'run1'"):
+        load_session("run1", root)
 
 
 def test_force_never_removes_a_folder_that_is_not_a_session(root: Path) -> None:
@@ -136,3 +138,15 @@ def test_force_never_removes_a_folder_that_is_not_a_session(root: Path) -> None:
     with pytest.raises(SessionError, match="not a session"):
         SessionWriter.open(FakeSim(), "notes", root=root, force=True)
     assert (root / "notes" / "keep.txt").read_text() == "mine"
+
+
+def test_frames_keep_their_cadence_when_chunks_are_written_often(root: Path) -> None:
+    """A chunk due by wall time takes the rows up to now; the 20 ms frames are not thinned by it."""
+    sim = FakeSim(0.5)
+    writer = SessionWriter.open(sim, "often", root=root, flush_interval_s=1e-9)  # a chunk at every update
+    for _ in range(round(0.5 / sim.control_dt)):
+        sim.step()
+        writer.update()
+    writer.close()
+    frames = load_session("often", root).frames
+    assert np.diff(frames.t).max() <= writer.frame_interval_s + sim.control_dt + 1e-9
