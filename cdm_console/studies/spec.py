@@ -157,11 +157,20 @@ def check_name(name: str) -> str:
 
 
 def declared_set(spec: StudySpec) -> ParamSet:
-    """The base run's parameters (defaults plus the spec's `base` values, validated)."""
+    """The base run's declared parameters, once its `base` values and their relations are checked.
+
+    A grid point or draw that breaks a relation is not refused here: it is that run's row, status
+    'invalid' with the relation as its reason, and costs no simulation.
+    """
     kit = get_kit(spec.robot)
     params = ParamSet.of(kit.declared_params(spec.experiment, spec.controller))
+    values = dict(params.values)
     for name, value in spec.base.items():
-        _checked(params, name, value, f"base.{name}")
+        values[name] = _checked(params, name, value, f"base.{name}")
+    try:
+        params.check_relations(values)  # the declared relations (e.g. T_min < T_max) of the base run
+    except ParamError as exc:
+        raise StudyError(f"base: {exc}") from None
     return params
 
 

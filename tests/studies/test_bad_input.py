@@ -18,6 +18,8 @@ BASE = ["study", "grid", "--name", "s", "--experiment", "exp2", "--quiet"]
     ([*BASE, "--vary", "tau_m=2:80:3"], "out of range"),
     ([*BASE, "--vary", "tau_m=2:8"], "START:STOP:COUNT"),
     ([*BASE, "--vary", "tau_m=2:8:3", "--set", "kbar=0"], "base.kbar"),
+    (["study", "grid", "--name", "c", "--robot", "cdsm_3dof", "--set", "T_min=400", "--set", "T_max=300",
+      "--vary", "K_r=1,2"], "base: T_min = 400 N, T_max = 300 N: expected T_min < T_max"),
     (["study", "grid", "--name", "a/b", "--vary", "tau_m=2:8:3"], "invalid study name 'a/b'"),
     (["study", "grid", "--name", "a..b", "--vary", "tau_m=2:8:3"], "invalid study name 'a..b'"),
     (["study", "tune", "--name", "t", "--gain", "A=100:2000", "--budget", "0", "--objective", "mae_deg"],

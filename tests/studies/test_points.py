@@ -72,3 +72,8 @@ def test_unknown_metric_is_refused_once_a_run_reports() -> None:
     with pytest.raises(StudyError, match=r"^objective: unknown metric 'mae_degs'; the runs report: mae_deg, tau_"):
         check_metric_names(spec, row)
     check_metric_names(StudySpec(**{**spec.__dict__, "objective": "mae_deg"}), row)
+
+
+def test_a_point_breaking_a_declared_relation_is_an_invalid_row() -> None:
+    row = evaluate("cdsm_3dof", "charging", "theorem1", "none", {"T_min": 400.0, "T_max": 300.0})
+    assert row["status"] == "invalid" and row["reason"] == "T_min = 400 N, T_max = 300 N: expected T_min < T_max"
