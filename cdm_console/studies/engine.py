@@ -47,10 +47,11 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
             yield client
         return
     n = workers or os.cpu_count() or 1
-    # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds
+    # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
+    # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
     with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s"}), \
             LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                         silence_logs=logging.ERROR) as cluster, Client(cluster, timeout="180s") as client:
+                         silence_logs=logging.CRITICAL) as cluster, Client(cluster, timeout="180s") as client:
         yield client
 
 
