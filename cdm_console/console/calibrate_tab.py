@@ -30,6 +30,7 @@ from cdm_console.calibration.procedure import ABORTED, ACTIVE, FAILED, FINISHED,
 from cdm_console.calibration.rig import PROCEDURE_SET, Rig
 from cdm_console.calibration.truth_check import truth_curve_mm
 from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
+from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.params import ParamError
@@ -55,10 +56,13 @@ class CalibrateTab:
         self._shown_key: tuple[Any, ...] = ()
         self._quiet = False
         with container:
+            self.elsewhere_md = gui.add_markdown(f"Calibration is offered for the LIMS elbow (`{KIT.name}`) only: "
+                                                 "choose it in the Run tab to calibrate.", visible=False)
             self.active_md = gui.add_markdown("")
             self.live_choice = gui.add_dropdown("Live run uses", ("none",), hint="The live run's controller "
                                                 "knowledge: ideal, plant truth (oracle), the active or a saved one")
-            with gui.add_folder("Wizard"):
+            self._wizard = gui.add_folder("Wizard")
+            with self._wizard:
                 self.choice = gui.add_dropdown("Procedure", PROCEDURES)
                 self.real_time = gui.add_checkbox("Real-time motions", True,
                                                   hint="Run the slow motion tests and pushes at the rig's pace "
@@ -73,13 +77,16 @@ class CalibrateTab:
                 self.back_button = gui.add_button("Back", icon=viser.Icon.ARROW_LEFT, disabled=True)
                 self.retry_button = gui.add_button("Retry", icon=viser.Icon.REFRESH, disabled=True)
                 self.abort_button = gui.add_button("Abort", icon=viser.Icon.X, color="red", disabled=True)
+                self.use_button = gui.add_button("Use it in the live run", icon=viser.Icon.PLAYER_PLAY, visible=False,
+                                                 hint="Rebuild the live run with the calibration just saved")
                 self.live = gui.add_uplot(_empty(3), _series("t [s]", "θ [deg]", "q_m [rad]"), title="Data collected",
                                           scales=_scales(), axes=_axes(), height=180)
                 self.result = gui.add_uplot(_empty(3), _series("θ [deg]", "calibrated − ideal [mm]",
                                                                "simulation truth: true − ideal [mm]", dual=False),
                                             title="f_kin against the ideal (cable length)", scales=_scales(),
                                             height=180)
-            with gui.add_folder("Saved calibrations"):
+            self._saved_folder = gui.add_folder("Saved calibrations")
+            with self._saved_folder:
                 self.saved = gui.add_dropdown("Calibration", (NONE,))
                 self.saved_md = gui.add_markdown("")
                 self.activate_button = gui.add_button("Activate")
@@ -89,8 +96,9 @@ class CalibrateTab:
         self.back_button.on_click(self._guarded(lambda _: self._act(Procedure.back)))
         self.retry_button.on_click(self._guarded(lambda _: self._act(Procedure.retry)))
         self.abort_button.on_click(self._guarded(lambda _: self._act(Procedure.abort)))
+        self.use_button.on_click(self._guarded(lambda _: self.use_saved()))
         self.load_input.on_update(self._guarded(lambda _: self._enter_load()))
-        self.saved.on_update(lambda _: self._show_saved())
+        self.saved.on_update(self._guarded(lambda _: self._show_saved()))
         self.live_choice.on_update(self._guarded(lambda _: self._use_in_live_run()))
         self.activate_button.on_click(self._guarded(lambda _: self._manage(self.saved.value)))
         self.rollback_button.on_click(self._guarded(lambda _: self._manage(None)))
@@ -115,6 +123,13 @@ class CalibrateTab:
             self._report(f"Calibration: {which} started")
             self.refresh()
 
+    def follow(self, robot: str) -> None:
+        """Show the wizard and the saved calibrations for the LIMS elbow only; say so for any other robot."""
+        lims = robot == KIT.name
+        for handle in (self.active_md, self.live_choice, self._wizard, self._saved_folder):
+            handle.visible = lims
+        self.elsewhere_md.visible = not lims
+
     def stop(self) -> None:
         """Stop the worker thread."""
         self._stop.set()
@@ -130,11 +145,27 @@ class CalibrateTab:
                 self.refresh_saved()
             self.refresh()
 
+    def use_saved(self) -> None:
+        """Let the live run's controller use the calibration the wizard just saved."""
+        with self._lock:
+            p = self.procedure
+            if p is None or p.state != FINISHED or not p.result:
+                raise CalibrationError("no calibration was just saved")
+            saved = str(p.result["id"])
+        self.live_choice.value = saved  # runs `_use_in_live_run`, as the operator's choice would
+        self.refresh()
+
     def _enter_load(self) -> None:
         with self._lock:
             p = self.procedure
             if p is not None and "known_load_kg" in p.current.inputs:
-                p.set_input("known_load_kg", float(self.load_input.value))
+                typed = self.load_input.value
+                try:
+                    p.set_input("known_load_kg", float(typed))
+                except ParamError as error:
+                    kept = p.params["known_load_kg"]
+                    self.load_input.value = kept
+                    raise ParamError(f"{error}; the procedure keeps {kept} kg") from error
                 self.refresh()
 
     def _manage(self, calibration_id: str | None) -> None:
@@ -169,13 +200,7 @@ class CalibrateTab:
         self._report(f"Live run rebuilt with calibration **{choice}**")
 
     def _guarded(self, action: Callable[[viser.GuiEvent], object]) -> Callable[[viser.GuiEvent], None]:
-        def run(event: viser.GuiEvent) -> None:
-            try:
-                action(event)
-            except (CalibrationError, ParamError) as error:
-                self._refuse(str(error), event.client)
-
-        return run
+        return guarded(action, self._refuse, what="That calibration action", refusals=(CalibrationError, ParamError))
 
     def _live_overrides(self) -> dict[str, Any]:
         """The live LIMS run's changed truth, non-idealities and drive gains (nothing for another robot)."""
@@ -232,6 +257,8 @@ class CalibrateTab:
             self.back_button.disabled = view.state in (FINISHED, ABORTED) or view.index == 0
             self.retry_button.disabled = view.state != FAILED
             self.abort_button.disabled = view.state not in (ACTIVE, FAILED)
+            saved = p.result.get("id") if view.state == FINISHED and p.result else None
+            self.use_button.visible = saved is not None and self._runtime.calibrations.get(KIT.name) != saved
             self.load_input.disabled = view.state != ACTIVE or "known_load_kg" not in [i.name for i in view.inputs]
             self.progress.value = round(100.0 * view.progress, 1)
             self.step_md.content = _step_text(p, view)

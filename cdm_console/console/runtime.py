@@ -14,7 +14,7 @@ import math
 import sys
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -73,6 +73,7 @@ class Runtime:
         pace_period_s: float = 0.004,
         batch_budget_s: float = 0.008,
         hand_time_constant_s: float = 0.05,
+        max_pull_m: float = 1.0,
     ) -> None:
         self.lock = threading.RLock()
         self._kit_loader = kit_loader
@@ -81,6 +82,7 @@ class Runtime:
         self._pace_period_s = pace_period_s
         self._batch_budget_s = batch_budget_s
         self._hand_time_constant_s = hand_time_constant_s
+        self._max_pull_m = max_pull_m
         self.kit: RobotKit | None = None
         self.sim: Simulation | None = None
         self.spec: RunSpec | None = None
@@ -91,6 +93,8 @@ class Runtime:
         """Bumped whenever anything drawn changes (a new frame, pause, fault): the render dirty flag."""
         self.layout = 0
         """Bumped whenever a new run is built: panels that depend on its parameters rebuild."""
+        self.epoch = 0
+        """Bumped whenever sim time starts again (a new run, a reset, a loop): the plots start new charts."""
         self.paused = False
         self.finished = False
         self.fault = ""
@@ -144,6 +148,8 @@ class Runtime:
         names = [name for plot in sim.plot_specs() for name in plot.signals]
         first = sim.snapshot()
         with self.lock:
+            if self.kit is None or self.kit.name != kit.name:
+                self.result = None  # the last result belongs to the robot it was run on
             self.kit, self.sim, self.spec = kit, sim, spec
             self.authors = ChangeAuthors()
             self.history = SignalHistory([*names, *first.signals])
@@ -177,14 +183,29 @@ class Runtime:
             variant={name: value for name, value in variant.items() if name in declared},
         )
 
-    def changed_params(self) -> dict[str, Any]:
-        """Parameters whose value differs from the experiment's own (the operator's changes, carried or live)."""
+    def defaults(self) -> dict[str, Any]:
+        """Each parameter's own value in this run: the paper's variant where it sets one, else the declaration's."""
         with self.lock:
             assert self.sim is not None and self.spec is not None
             variant = self.spec.variant
-            values = self.sim.params.as_dict()
-            defaults = {name: variant.get(name, p.default) for name, p in self.sim.params.declarations.items()}
-            return {name: value for name, value in values.items() if value != defaults[name]}
+            return {name: variant.get(name, p.default) for name, p in self.sim.params.declarations.items()}
+
+    def changed_params(self) -> dict[str, Any]:
+        """Parameters whose value differs from the experiment's own (the operator's changes, carried or live)."""
+        with self.lock:
+            assert self.sim is not None
+            defaults = self.defaults()
+            return {name: value for name, value in self.sim.params.as_dict().items() if value != defaults[name]}
+
+    def restore(self, names: Iterable[str], *, by: dict[str, Any] | None = None) -> dict[str, Any]:
+        """Put these parameters back to their own values (as changes: live ones at the next tick); returns them."""
+        with self.lock:
+            assert self.sim is not None
+            defaults, values = self.defaults(), self.sim.params.as_dict()
+            restored = {name: defaults[name] for name in names if values[name] != defaults[name]}
+            for name, value in restored.items():
+                self.set_param(name, value, by=by)
+            return restored
 
     # ----------------------------------------------------------------- thread
 
@@ -238,6 +259,9 @@ class Runtime:
 
     def _measure_rate(self, now: float, t: float) -> None:
         wall_mark, sim_mark = self._rate_mark
+        if t < sim_mark:  # the run started over inside this batch (loop at end): measure from its start
+            self._rate_mark = (now, t)
+            return
         if now - wall_mark >= 0.5:
             self._achieved_speed = (t - sim_mark) / (now - wall_mark)
             self._rate_mark = (now, t)
@@ -395,6 +419,7 @@ class Runtime:
         self._anchor = None
         self._last_sample = (-math.inf, -math.inf)
         self._pending_change = None
+        self.epoch += 1
         self.version += 1
 
     def set_speed(self, speed: float | None) -> None:
@@ -418,10 +443,30 @@ class Runtime:
 
     def request_drag(self, target_world_m: np.ndarray | None) -> None:
         """Pull the tip toward a point (None releases); applied at the next tick. Lock-free on purpose:
-        it is called from the websocket event loop, which must never wait for a batch of ticks."""
-        self._drag_pending = (None if target_world_m is None else np.asarray(target_world_m, dtype=float),)
+        it is called from the websocket event loop, which must never wait for a batch of ticks.
+
+        The point comes from a client: one that is not three finite numbers is ignored, and one
+        farther than `max_pull_m` from the tip is held on that sphere (a pointer off the screen
+        must not fling the plant).
+        """
         if target_world_m is None:
+            self._drag_pending = (None,)
             self.drag_target = None
+            return
+        try:
+            target = np.asarray(target_world_m, dtype=float)
+        except (TypeError, ValueError):
+            return
+        if target.shape != (3,) or not np.all(np.abs(target) < 1e6):  # NaN, inf and 1e308 fail this
+            return
+        frame = self.frame
+        tip = None if frame is None else frame.tip_world_m
+        if tip is not None:
+            offset = target - np.asarray(tip, dtype=float)
+            distance = float(np.linalg.norm(offset))
+            if distance > self._max_pull_m:
+                target = np.asarray(tip, dtype=float) + offset * (self._max_pull_m / distance)
+        self._drag_pending = (target,)
 
     # ----------------------------------------------------------------- reading
 

@@ -69,15 +69,14 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     runtime = console.runtime
     assert runtime.spec is not None and (runtime.spec.experiment, runtime.spec.controller) == ("exp1", "proposed")
     check_robot_rendered(page, console, screenshots)
-    # Keep it running for the rest of the visit: loop at the end, start from t = 0.
-    page.locator("label").filter(has_text="Loop at end").click()
-    wait_for(lambda: runtime.loop_at_end)
+    # It keeps running for the rest of the visit (Loop at end is on from the start); start from t = 0.
+    assert runtime.loop_at_end and page.get_by_label("Loop at end").is_checked()
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: runtime.status().t < 1.0 and not runtime.status().finished)
 
     # τ_m: move the slider with the keyboard, then type a value; the run uses the new bound.
     open_tab(page, "Tune")
-    thumb, box = slider(page, "tau_m [N·m]")
+    thumb, box = slider(page, "τ_m — joint-torque bound [N·m]")
     thumb.focus()
     for _ in range(5):
         thumb.press("ArrowRight")
@@ -165,17 +164,20 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     page.get_by_role("button", name="Reset").click()  # (the dragged run may have reached its end by now)
     wait_for(lambda: runtime.status().t < 5.0 and not runtime.status().finished)
     open_tab(page, "Tune")
-    _, k2 = slider(page, "K2 [N·m·s/rad]")
+    _, k2 = slider(page, "K₂ — cable-loop velocity gain [N·m·s/rad]")
     k2.fill("0")
     k2.press("Enter")
     wait_for(lambda: "diverged" in runtime.status().fault)
     open_tab(page, "Status")
     sees(page, "Stopped")
     sees(page, "diverged")
+    sees(page, "It followed K₂ — cable-loop velocity gain = 0.0")  # the notice names the change before it
+    # Restore K₂ (Reset alone would keep the bad gain), then start again.
     open_tab(page, "Tune")
-    k2.fill("1.06")
-    k2.press("Enter")
+    choose(page, "Restore", "K₂ — cable-loop velocity gain [N·m·s/rad]")
+    page.get_by_role("button", name="Restore defaults").click()
     wait_for(lambda: console.tune.widgets is not None and console.tune.widgets.values["K2"] == 1.06)
+    wait_for(lambda: k2.input_value() == "1.06")
     open_tab(page, "Run")
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: not runtime.status().fault)

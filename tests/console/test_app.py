@@ -31,7 +31,8 @@ def test_tune_panel_is_generated_from_the_declarations(app: ConsoleApp) -> None:
     assert set(app.tune.widgets.handles) == set(sim.params.declarations)
     slider = tune_handle(app, "tau_m")
     assert (slider.min, slider.max, slider.step, slider.value) == (0.5, 20.0, 0.1, 5.0)
-    assert slider.label == "tau_m [N·m]" and "[0.5, 20] N·m" in slider.hint
+    assert slider.label == "τ_m — joint-torque bound [N·m]" and "[0.5, 20] N·m" in slider.hint
+    assert "Code name tau_m" in slider.hint
     assert tune_handle(app, "shape").options == ("sine", "hold")
 
 
@@ -50,14 +51,22 @@ def test_tau_m_slider_sets_the_bound_used_on_the_next_tick(app: ConsoleApp) -> N
     assert abs(sim.tau) == pytest.approx(3.0)
 
 
-def test_slider_commits_only_once_at_rest(app: ConsoleApp) -> None:
+def test_a_drag_applies_at_a_bounded_rate_and_its_final_value_on_release(app: ConsoleApp) -> None:
     sim = app.runtime.sim
     assert sim is not None
+    clock = SimpleNamespace(now=1000.0)
+    assert app.tune.widgets is not None
+    app.tune.widgets.clock = lambda: clock.now  # the widgets' clock stands still
     slider = tune_handle(app, "kp")
-    for value in (41.0, 45.0, 60.0):  # a drag in progress
+    slider.value = 41.0  # the drag starts: applies at once
+    assert sim._queued == [("kp", 41.0)]
+    for value in (45.0, 52.0, 60.0):  # the drag goes on within the interval: nothing more applies yet
         slider.value = value
-    wait_until(lambda: sim._queued)
-    assert sim._queued == [("kp", 60.0)]
+    app.tune.flush()
+    assert sim._queued == [("kp", 41.0)]
+    clock.now += 0.06  # the app's interval has passed: the newest value (the release) applies, the others never
+    wait_until(lambda: sim._queued[-1] == ("kp", 60.0))
+    assert sim._queued == [("kp", 41.0), ("kp", 60.0)]
 
 
 def test_out_of_range_typed_value_is_refused_with_the_range(app: ConsoleApp) -> None:
@@ -190,7 +199,7 @@ def test_preset_runs_the_experiment_and_shows_the_paper_value(app: ConsoleApp) -
     labels = [b.label for b in app.presets._buttons]
     assert labels == ["track · load_mass = 0", "track · load_mass = 1", "comply · paper setting"]
     app.presets._buttons[1].value = True  # click
-    wait_until(lambda: app.runtime.status().finished)
+    wait_until(lambda: app.runtime.result is not None)  # (the console loops: the run starts over after it)
     wait_until(lambda: "| mae_deg |" in app.presets.results.content)
     assert "| 1.5 |" in app.presets.results.content
 
