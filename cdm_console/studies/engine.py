@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -46,10 +47,11 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
             yield client
         return
     n = workers or os.cpu_count() or 1
-    # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds
+    # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
+    # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
     with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s"}), \
             LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                         silence_logs=logging.ERROR) as cluster, Client(cluster, timeout="180s") as client:
+                         silence_logs=logging.CRITICAL) as cluster, Client(cluster, timeout="180s") as client:
         yield client
 
 
@@ -65,6 +67,14 @@ def prepare(spec: StudySpec, root: str | Path | None = None) -> dict[int, dict[s
     return {}
 
 
+def check_metric_names(spec: StudySpec, row: dict[str, Any]) -> None:
+    """Refuse an objective or constraint naming a metric the runs do not report (known once one has run)."""
+    reported = sorted(k.removeprefix("metric.") for k in row if k.startswith("metric."))
+    for field, name in (("objective", spec.objective), *(("constraint", c.metric) for c in spec.constraints)):
+        if name and name not in reported:
+            raise StudyError(f"{field}: unknown metric {name!r}; the runs report: {', '.join(reported)}")
+
+
 class Recorder:
     """Collects the study's rows and stores them as they arrive."""
 
@@ -72,9 +82,13 @@ class Recorder:
                  on_row: RowCallback | None) -> None:
         self.spec, self.rows, self.total, self.root, self.on_row = spec, rows, total, root, on_row
         self._saved = 0.0
+        self._named_checked = False
 
     def add(self, row: dict[str, Any]) -> None:
         """Keep one flat row, store the table (at most every SAVE_INTERVAL_S), tell the callback."""
+        if row["status"] == "ok" and not self._named_checked:
+            check_metric_names(self.spec, row)
+            self._named_checked = True
         self.rows[row["run"]] = row
         if time.monotonic() - self._saved >= SAVE_INTERVAL_S:
             self.flush()
@@ -111,6 +125,9 @@ def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dic
         client.cancel(list(futures))
         recorder.flush()
         raise StudyInterrupted from None
+    except StudyError:
+        client.cancel(list(futures))
+        raise
     recorder.flush()
     return [recorder.rows[run] for run, _ in points]
 
@@ -119,7 +136,19 @@ def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None
               on_row: RowCallback | None = None, stop: threading.Event | None = None) -> list[dict[str, Any]]:
     """Run a validated study (resuming a stored one); returns every row, by run."""
     rows = prepare(spec, root)
+    new = not rows and not (study_dir(spec.name, root) / SPEC_FILE).is_file()
     save_spec(spec, root)
+    try:
+        _run(spec, client, rows, root, on_row, stop)
+    except StudyError:
+        if new:  # a spec refused once its first run reported: leave nothing behind
+            shutil.rmtree(study_dir(spec.name, root), ignore_errors=True)
+        raise
+    return [rows[run] for run in sorted(rows)]
+
+
+def _run(spec: StudySpec, client: Client, rows: dict[int, dict[str, Any]], root: str | Path | None,
+         on_row: RowCallback | None, stop: threading.Event | None) -> None:
     if spec.kind == "tune":
         from cdm_console.studies.tune import tune
 
@@ -129,5 +158,4 @@ def run_study(spec: StudySpec, client: Client, *, root: str | Path | None = None
         planned = planned_points(spec)
         recorder = Recorder(spec, rows, len(planned), root, on_row)
         evaluate_points(client, spec, [(run, values) for run, values in planned if run not in rows], recorder, stop)
-    return [rows[run] for run in sorted(rows)]
 
