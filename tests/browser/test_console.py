@@ -121,12 +121,12 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     # Hold the link still (trajectory → hold), then drag the tip handle: θ leaves θ_d while |τ̂|
     # stays within τ_m, and the status reacts.
     open_tab(page, "Tune")
-    choose(page, "trajectory", "hold")
+    choose(page, "Reference shape", "hold")
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["trajectory"] == "hold")
     open_tab(page, "Run")
     page.locator("label").filter(has_text="Loop at end").click()  # keep this run's record whole
     wait_for(lambda: not runtime.loop_at_end)
-    choose(page, "speed", "0.5")  # and slow down to watch the pull
+    choose(page, "Speed — sim time per wall second", "0.5")  # and slow down to watch the pull
     wait_for(lambda: runtime.speed == 0.5)
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: runtime.status().t < 1.0)
@@ -160,7 +160,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
 
     # A gain that makes the cable loop diverge: the run stops itself and says why; the page lives on.
     open_tab(page, "Run")
-    choose(page, "speed", "1")
+    choose(page, "Speed — sim time per wall second", "1")
     page.get_by_role("button", name="Reset").click()  # (the dragged run may have reached its end by now)
     wait_for(lambda: runtime.status().t < 5.0 and not runtime.status().finished)
     open_tab(page, "Tune")

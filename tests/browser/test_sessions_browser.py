@@ -69,7 +69,7 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
     page.get_by_role("button", name="Record").click()
     expect(page.get_by_text(re.compile(r"Recording browser-run — [0-9.]+ s"))).to_be_visible(timeout=20_000)
     open_tab(page, "Run")
-    choose(page, "speed", "5")
+    choose(page, "Speed — sim time per wall second", "5")
     page.get_by_role("button", name="Start").click()
     wait_until(lambda: tab.writer is not None and tab.writer.elapsed_s >= 6.0, timeout_s=60)
     open_tab(page, "Sessions")
