@@ -20,9 +20,12 @@ from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import check_plugins, get_kit, robot_choices
 from cdm_console.resources import SESSIONS_HELP
+from cdm_console.sessions.leftovers import clean_leftovers
 from cdm_console.sim.numba_cache import cold_cache_note
 from cdm_console.sim.runner import run_to_end
 
+#: Environment variable that lets an unexpected error show its traceback (for bug reports).
+DEBUG_ENV = "CDM_CONSOLE_DEBUG"
 #: Modules that add a sub-command through `register(subparsers)`.
 PLUGIN_COMMANDS = (
     "cdm_console.sessions.cli",
@@ -70,6 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--robot", action="append", choices=robot_choices(), help="robot(s) to time (default: all)")
     bench.add_argument("--all-controllers", action="store_true",
                        help="time every controller of each experiment, not only the robot's default one")
+    bench.add_argument("--loops-only", action="store_true",
+                       help="only the experiments' loops (no yardstick, no whole-process runs)")
     bench.add_argument("--study", action="store_true",
                        help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
     bench.set_defaults(func=cmd_bench)
@@ -121,7 +126,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     overrides = parse_assignments(args.assignments)
     sim = kit.build(experiment, controller, overrides=overrides, calibration=args.calibration)
     writer = None
-    if args.save:
+    if args.save is not None:
         from cdm_console.sessions.writer import SessionWriter
 
         writer = SessionWriter.open(sim, args.save, force=args.force)
@@ -131,6 +136,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(note, file=sys.stderr)
     if writer is not None:
         writer.close(complete=True, ended_by="end" if sim.health.ok else "diverged")
+        if writer.discarded:
+            print(f"cdm-console: session {args.save!r} discarded: the run recorded no rows", file=sys.stderr)
     result = {
         "robot": sim.robot,
         "experiment": experiment,
@@ -215,10 +222,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     for problem in check_plugins():
         print(f"cdm-console: {problem}", file=sys.stderr)
     try:
+        note = clean_leftovers()
+        if note:
+            print(f"cdm-console: {note}", file=sys.stderr)
         return args.func(args)
     except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:
         print(f"cdm-console: error: {exc}", file=sys.stderr)
         return 2
+    except Exception as exc:  # a bug, not a refusal: still one line, the traceback on request
+        if os.environ.get(DEBUG_ENV):
+            raise
+        text = " ".join(str(exc).split())[:300]
+        print(f"cdm-console: internal error ({type(exc).__name__}: {text}); set {DEBUG_ENV}=1 for the traceback",
+              file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":
