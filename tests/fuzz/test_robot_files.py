@@ -27,7 +27,7 @@ from cdm_console.model.cdsm import description as cdsm_description
 from cdm_console.model.lims import description as lims_description
 from cdm_console.model.robot_file import RobotFileError, parse_yaml
 from cdm_console.model.zylon import description as zylon_description
-from cdm_console.registry import ROBOTS_DIR, get_kit, robot_names
+from cdm_console.registry import KITS, ROBOTS_DIR, get_kit
 
 from .conftest import SEED, assert_one_line
 
@@ -113,7 +113,7 @@ def cases(robot: str) -> list[tuple[str, Any, tuple[str, ...], bool]]:
 def folders(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     """A copy of each robot's folder (its URDF beside the file), to write broken robot files into."""
     base = tmp_path_factory.mktemp("robots")
-    return {robot: Path(shutil.copytree(ROBOTS_DIR / robot, base / robot)) for robot in robot_names()}
+    return {robot: Path(shutil.copytree(ROBOTS_DIR / robot, base / robot)) for robot in sorted(KITS)}
 
 
 @pytest.fixture
@@ -134,7 +134,7 @@ def _load(robot: str, path: Path) -> str:
     return ""
 
 
-@pytest.mark.parametrize("robot", robot_names())
+@pytest.mark.parametrize("robot", sorted(KITS))
 def test_every_field_broken(robot: str, folders: dict[str, Path], in_memory: dict[Path, Any]) -> None:
     generated = cases(robot)
     assert len(generated) > 150, len(generated)  # every section is covered, not a handful of fields
@@ -165,7 +165,7 @@ RAW_CASES = {
 }
 
 
-@pytest.mark.parametrize("robot", robot_names())
+@pytest.mark.parametrize("robot", sorted(KITS))
 @pytest.mark.parametrize("case", sorted(RAW_CASES))
 def test_unreadable_files(robot: str, case: str, tmp_path: Path) -> None:
     content, expected = RAW_CASES[case]
@@ -175,7 +175,7 @@ def test_unreadable_files(robot: str, case: str, tmp_path: Path) -> None:
     assert_one_line(message, str(path), expected)
 
 
-@pytest.mark.parametrize("robot", robot_names())
+@pytest.mark.parametrize("robot", sorted(KITS))
 def test_a_folder_or_a_missing_file(robot: str, tmp_path: Path) -> None:
     assert_one_line(_load(robot, tmp_path), str(tmp_path), "is a folder")
     assert_one_line(_load(robot, tmp_path / "nope.yaml"), "file not found")
@@ -195,7 +195,7 @@ def test_numbers_written_with_exponents_are_numbers(folders: dict[str, Path]) ->
 def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
     """`cdm-console run` on refused files: exit 2, one line on stderr, nothing simulated."""
     rng = random.Random(SEED)
-    for robot in robot_names():
+    for robot in sorted(KITS):
         sample = rng.sample(cases(robot), 8)
         for index, (case, tree, _, _) in enumerate(sample):
             path = folders[robot] / f"run{index}.yaml"
