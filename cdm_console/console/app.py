@@ -13,13 +13,15 @@ import sys
 import threading
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import viser
 
 from cdm_console.console.access import OBSERVER, OPERATOR, AccessControl, url_host
 from cdm_console.console.calibrate_tab import CalibrateTab
 from cdm_console.console.framing import frame_camera
+from cdm_console.console.guard import guarded
+from cdm_console.console.labels import label_of
 from cdm_console.console.panels.charts import ChartsPanel
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.panels.presets import PresetsPanel
@@ -67,7 +69,7 @@ class ConsoleApp:
         kit_loader: Callable[[str], RobotKit] = get_kit,
         robots: list[str] | None = None,
         render_hz: float = 40.0,
-        quiet_s: float = 0.2,
+        apply_interval_s: float = 0.05,
         start_paused: bool = False,
         access: AccessControl | None = None,
     ) -> None:
@@ -75,9 +77,10 @@ class ConsoleApp:
         self._experiment, self._controller = experiment, controller
         self._robots = robots or robot_names()
         self._render_period_s = 1.0 / render_hz
-        self._quiet_s = quiet_s
+        self._apply_interval_s = apply_interval_s
         self.runtime = Runtime(kit_loader)
         self.runtime.paused = start_paused
+        self.runtime.loop_at_end = True  # a newcomer opening the page a minute later still sees the robot move
         self.settings = console_settings()
         self.sharing = Sharing(access or AccessControl(host))
         self.scene_rate, self.plot_rate = RateMeter(), RateMeter()
@@ -85,6 +88,8 @@ class ConsoleApp:
         self.scene: RobotScene | None = None
         self._scene_robot = ""
         self._layout = -1
+        self._epoch = -1
+        self._scene_lock = threading.Lock()
         self._drawn: tuple[int, object] = (-1, None)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -156,12 +161,12 @@ class ConsoleApp:
         status_tab = tabs.add_tab("Status", viser.Icon.HEART_RATE_MONITOR)
         with run_tab:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
-                                      quiet_s=self._quiet_s)
-            self.run_panel.show_links.on_update(self._show_links)
-            gui.add_markdown("**Disturb it:** drag the orange ball on the link tip to pull it through a spring; "
-                             "the stick obstacle and its break force are in Tune.")
-        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, quiet_s=self._quiet_s, sharing=self.sharing)
-        self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report)
+                                      apply_interval_s=self._apply_interval_s)
+            self.run_panel.show_links.on_update(guarded(self._show_links, self.refuse, what="Show links"))
+            self._disturb = gui.add_markdown("")
+        self.tune = TunePanel(gui, tune_tab, self.runtime, self.refuse, self.report,
+                              apply_interval_s=self._apply_interval_s, sharing=self.sharing)
+        self.presets = PresetsPanel(gui, presets_tab, self.runtime, self.report, self.refuse)
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.sharing.detail(self.sessions.actions, lambda _: f"session {self.sessions.choice.value}")
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
@@ -175,19 +180,20 @@ class ConsoleApp:
         server.on_client_disconnect(self.sharing_panel.disconnected)
         plots_window = gui.add_panel()
         self.charts = ChartsPanel(gui, plots_window.add_tab("Live plots", viser.Icon.CHART_LINE), self.settings,
-                                  self.refuse, quiet_s=self._quiet_s)
+                                  self.refuse, apply_interval_s=self._apply_interval_s)
         plots_window.dock_right()
         plots_window.set_width(460)
 
     def _show_links(self, event: viser.GuiEvent) -> None:
-        if self.scene is not None:
-            self.scene.show_links(event.target.value)
+        with self._scene_lock:  # not while the render thread replaces the scene (a robot switch)
+            if self.scene is not None:
+                self.scene.show_links(bool(event.target.value))
 
     def refuse(self, message: str, client: viser.ClientHandle | None) -> None:
         """Show a refused value on the notice line, and as a notification to the tab that typed it."""
         self.report(f"**⚠ {message}**")
         if client is not None:
-            client.add_notification("Value refused", message, color="red", auto_close_seconds=8.0)
+            client.add_notification("Not done", message, color="red", auto_close_seconds=8.0)
 
     def report(self, text: str) -> None:
         """Put a message on the notice line (empty clears it)."""
@@ -199,19 +205,22 @@ class ConsoleApp:
         assert self.server is not None and runtime.kit is not None and runtime.sim is not None
         kit = runtime.kit
         if kit.name != self._scene_robot:
-            if self.scene is not None:
-                self.scene.remove()
-            self.scene = RobotScene(self.server, urdf_path(kit), runtime.request_drag)
-            self._scene_robot = kit.name
-            self.scene.show_links(self.run_panel.show_links.value)
+            with self._scene_lock:
+                if self.scene is not None:
+                    self.scene.remove()
+                self.scene = RobotScene(self.server, urdf_path(kit), runtime.request_drag)
+                self._scene_robot = kit.name
+                self.scene.show_links(self.run_panel.show_links.value)
             if runtime.frame is not None:
                 frame_camera(self.server, runtime.frame)
         self.tune.rebuild()
-        self.charts.rebuild(runtime.sim.plot_specs())
         self.presets.rebuild()
         if self.studies is not None:
             self.studies.rebuild()
         self.run_panel.refresh_choices(kit)
+        if self.calibrate is not None:
+            self.calibrate.follow(kit.name)
+        self._disturb.content = disturb_hint(runtime.sim.params.declarations)
 
     # ----------------------------------------------------------------- loop
 
@@ -241,10 +250,16 @@ class ConsoleApp:
             self._rebuild()
             self._layout = layout
         with runtime.lock:
+            if runtime.layout != self._layout:
+                return  # another run was built meanwhile: rebuild for it next frame
+            if runtime.epoch != self._epoch:
+                assert runtime.sim is not None
+                self.charts.rebuild(runtime.sim.plot_specs(), runtime.history, runtime.sim.param_changes())
+                self._epoch = runtime.epoch
             state = (runtime.version, runtime.drag_target)
             dirty = state[0] != self._drawn[0] or state[1] is not self._drawn[1]
             frame = runtime.frame
-            data = self.charts.collect(runtime.history) if dirty else None
+            data = self.charts.collect(runtime.history, runtime.sim.param_changes()) if dirty and runtime.sim else None
         replaying = self.sessions is not None and self.sessions.frame(self.scene, self.header)
         if dirty and frame is not None and self.scene is not None and data is not None:
             if not replaying:  # while a session is replayed, the Sessions tab draws the scene
@@ -263,7 +278,29 @@ class ConsoleApp:
             self.presets.refresh()
             self.sharing_panel.refresh()
             if status.fault and "Stopped" not in self.header.notice:
-                self.report(f"**⚠ Stopped:** {status.fault} — press Reset.")
+                with runtime.lock:
+                    log = runtime.sim.param_changes() if runtime.sim is not None else []
+                    changed = runtime.changed_params() if runtime.sim is not None else {}
+                self.report(stopped_notice(status.fault, log[-1] if log else None, changed))
+
+
+def stopped_notice(fault: str, last_change: tuple[float, str, object] | None, changed: Mapping[str, object]) -> str:
+    """Why the run stopped, the change that came before it, and the way out (restore, then reset)."""
+    text = f"**⚠ Stopped:** {fault}."
+    if last_change is not None:
+        t, name, value = last_change
+        text += f" It followed {label_of(name) or name} = {value} at t = {t:.2f} s."
+    elif changed:
+        text += " It ran with " + ", ".join(f"{label_of(n) or n} = {v}" for n, v in changed.items()) + "."
+    if changed:
+        return text + " Restore defaults in Tune (Reset keeps the changed values), then press Reset."
+    return text + " Press Reset."
+
+
+def disturb_hint(declared: Mapping[str, object]) -> str:
+    """How to disturb this run: the drag handle always; the stick only where the run declares one."""
+    stick = "; the stick obstacle and its break force are in Tune" if "stick_enabled" in declared else ""
+    return f"**Disturb it:** drag the orange ball on the tip to pull it through a spring{stick}."
 
 
 def serve(

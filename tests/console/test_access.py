@@ -27,7 +27,7 @@ from .ws_client import hello, open_raw, press, send
 @pytest.fixture
 def shared() -> Iterator[ConsoleApp]:
     """A paused console on loopback that asks for tokens (as it does off loopback)."""
-    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum", "pendulum2"], quiet_s=0.05,
+    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum", "pendulum2"], apply_interval_s=0.05,
                      start_paused=True, access=AccessControl("127.0.0.1", require_token=True)).start()
     yield app
     app.stop()

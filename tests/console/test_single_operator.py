@@ -15,7 +15,8 @@ from .ws_client import hello, open_raw, press
 
 @pytest.fixture
 def single() -> Iterator[ConsoleApp]:
-    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], quiet_s=0.05, start_paused=True,
+    app = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], apply_interval_s=0.05,
+                     start_paused=True,
                      access=AccessControl("127.0.0.1", require_token=True, single_operator=True)).start()
     yield app
     app.stop()

@@ -19,7 +19,7 @@ from cdm_console.sim.simulation import Snapshot
 @pytest.fixture
 def app(root: Path) -> Iterator[ConsoleApp]:
     """A console on the pendulum, started paused, storing sessions under the test's root."""
-    console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], quiet_s=0.05,
+    console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], apply_interval_s=0.05,
                          start_paused=True).start()
     yield console
     console.stop()
@@ -100,7 +100,8 @@ def test_overlay_adds_the_second_sessions_series(app: ConsoleApp) -> None:
     alone = [len(handle.series) for _, handle in tab.charts.handles]
     tab.overlay_choice.value = "b"
     wait_until(lambda: tab._drawn_t is not None)
-    assert [len(handle.series) for _, handle in tab.charts.handles] == [2 * n - 1 for n in alone]
+    # t, each signal twice (this session and the overlaid one), and the change marks once
+    assert [len(handle.series) for _, handle in tab.charts.handles] == [2 * n - 2 for n in alone]
 
 
 def test_downloads_are_the_exports(app: ConsoleApp) -> None:

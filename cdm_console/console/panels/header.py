@@ -4,6 +4,7 @@ tension legend and the notice line where refusals and errors are reported."""
 from __future__ import annotations
 
 import html
+import math
 
 import viser
 
@@ -13,7 +14,11 @@ from cdm_console.sim.simulation import GaugeView, Snapshot
 
 
 def clock_text(status: RunStatus) -> str:
-    """'t = 3.21 s / 18 s · running at 1.00×' (or paused / finished / stopped)."""
+    """'t = 3.210 s / 18 s · running at 1.00×' (or paused / finished / stopped).
+
+    Milliseconds, so a Step (one control tick, 1 ms on the LIMS elbow) always moves the clock;
+    the achieved speed is never shown below zero.
+    """
     if status.fault:
         state = "**stopped**"
     elif status.finished:
@@ -21,8 +26,8 @@ def clock_text(status: RunStatus) -> str:
     elif status.paused:
         state = "**paused**"
     else:
-        state = f"running at {status.achieved_speed:.2f}×"
-    return f"t = {status.t:.2f} s / {status.duration_s:g} s · {state}"
+        state = f"running at {max(0.0, status.achieved_speed):.2f}×"
+    return f"t = {status.t:.3f} s / {status.duration_s:g} s · {state}"
 
 
 def gauge_html(gauge: GaugeView) -> str:
@@ -32,6 +37,10 @@ def gauge_html(gauge: GaugeView) -> str:
     def at(x: float) -> float:
         return 100.0 * (min(max(x, -span), span) + span) / (2.0 * span)
 
+    if not math.isfinite(gauge.value):  # no reading yet (a paused run at t = 0): neither inside nor out
+        return (f'<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
+                f"<b>{html.escape(gauge.label)}</b> {html.escape(gauge.unit)}: no reading yet "
+                f"[{gauge.low:+.2f}, {gauge.high:+.2f}]</div>")
     inside = gauge.low <= gauge.value <= gauge.high
     colour = "#2b8a3e" if inside else "#e03131"
     state = "within bounds" if inside else "OUT OF BOUNDS"
