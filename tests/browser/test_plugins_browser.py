@@ -54,7 +54,7 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     _choose_until(page, "Controller", "computed_torque", lambda: _running(console, "lims_elbow", "computed_torque"))
     open_tab(page, "Tune")
     sees(page, "computed_torque · exp1")
-    _type(page, "wn [rad/s]", "60")
+    _type(page, "Natural frequency of the nominal error dynamics [rad/s]", "60")
     wait_for(lambda: console.runtime.sim.controller.kp == pytest.approx(3600.0))  # Kp = wn², at the next tick
     t = console.runtime.status().t
     wait_for(lambda: console.runtime.status().t > t + 0.2)  # and the run goes on with it
@@ -62,7 +62,8 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     open_tab(page, "Run")
     choose(page, "Robot", "planar_arm")
     wait_for(lambda: _running(console, "planar_arm", "pd_gravity"), timeout_s=60)
-    page.locator("label").filter(has_text="Loop at end").click()  # a 4 s run: keep it running while tuning
+    if not console.runtime.loop_at_end:  # a 4 s run: keep it running while tuning (the console's default)
+        page.locator("label").filter(has_text="Loop at end").click()
     wait_for(lambda: console.runtime.loop_at_end)
     wait_for(lambda: console.runtime.status().t > 0.5, timeout_s=60)
     snap = console.runtime.frame
@@ -72,11 +73,9 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     open_tab(page, "Tune")
     for group in ("joint loop", "cable loop", "trajectory", "plant truth"):
         sees(page, group)
-    _type(page, "kp1 [N·m/rad]", "80")
+    _type(page, "K_p1 — gain of joint 1 [N·m/rad]", "80")
     wait_for(lambda: console.runtime.sim.controller.kp[0] == pytest.approx(80.0))
 
-    open_tab(page, "Run")  # leave the shared console as the other tests expect it
-    page.locator("label").filter(has_text="Loop at end").click()
-    wait_for(lambda: not console.runtime.loop_at_end)
+    open_tab(page, "Run")  # leave the shared console as the other tests expect it (Loop at end stays on)
     choose(page, "Robot", "lims_elbow")
     wait_for(lambda: _running(console, "lims_elbow", "proposed"), timeout_s=60)

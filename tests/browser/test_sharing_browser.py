@@ -63,7 +63,7 @@ def test_an_observer_cannot_steer_an_operator_does_and_the_audit_shows_both(shar
     start.dispatch_event("click")  # a click forced onto the button itself: the server refuses it
     wait_until(lambda: shared.sharing.refused[observer_id] >= 1)
     open_tab(observer, "Tune")
-    tau_m = observer.locator(f'[id="{widget_id(observer, "tau_m [N·m]")}"]')
+    tau_m = observer.locator(f'[id="{widget_id(observer, "τ_m — joint-torque bound [N·m]")}"]')
     expect(tau_m).to_have_css("pointer-events", "none", timeout=30_000)
     assert shared.runtime.paused and shared.runtime.status().t == 0.0
     open_tab(observer, "Sessions")  # the list it cannot open as a dropdown is shown as text
