@@ -100,19 +100,24 @@ def _storm(rng: random.Random, handles: dict[str, Any]) -> Iterator[tuple[bytes,
 
 def _send_storm(app: ConsoleApp, rng: random.Random, burst: int = 100) -> tuple[int, int]:
     """Send the storm in bursts on fresh sockets: a burst's well-formed messages, then its malformed ones
-    (viser drops the socket at the first it cannot decode). Returns (well-formed, malformed) sent."""
+    (viser drops the socket at the first it cannot decode). Where the server drops a socket before a
+    burst is through, the rest of the burst goes on a new one, so the whole storm is always sent
+    (the counts do not depend on timing). Returns (well-formed, malformed) sent."""
     handles = dict(app.server.gui._gui_input_handle_from_uuid)  # viser's registry of input widgets by id
     messages = list(_storm(rng, handles))
     sent = [0, 0]
     for start in range(0, len(messages), burst):
-        chunk = sorted(messages[start:start + burst], key=lambda item: item[1])  # stable: malformed last
-        with _open(app) as connection:
-            try:
-                for payload, malformed in chunk:
-                    connection.send(payload)
-                    sent[malformed] += 1
-            except ConnectionClosed:
-                pass
+        pending = sorted(messages[start:start + burst], key=lambda item: item[1])  # stable: malformed last
+        while pending:
+            with _open(app) as connection:
+                try:
+                    while pending:
+                        payload, malformed = pending[0]
+                        connection.send(payload)
+                        pending.pop(0)
+                        sent[malformed] += 1
+                except ConnectionClosed:
+                    pending.pop(0)  # refused by a closed socket: it goes unsent, the rest on a new socket
     return sent[0], sent[1]
 
 
