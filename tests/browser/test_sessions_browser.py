@@ -104,8 +104,10 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
         wait_until(lambda: abs(replay.t - expected_t) < 0.1 * (replay.t_end - replay.t_start))  # noqa: B023
         wait_until(lambda: drawn and drawn[-1].t == session.frames.snapshot(session.frames.index_at(replay.t)).t)  # noqa: B023
         expect(page.get_by_text(f"t = {replay.t:.3f} s of")).to_be_visible(timeout=20_000)
+        # the scene shows the recorded pose of the time the slider settled on (it may move once more)
+        wait_until(lambda: drawn[-1].joint_angles_rad
+                   == session.frames.snapshot(session.frames.index_at(replay.t)).joint_angles_rad)  # noqa: B023
         frame = session.frames.snapshot(session.frames.index_at(replay.t))
-        assert drawn[-1].joint_angles_rad == frame.joint_angles_rad  # the scene shows the recorded pose
         poses.append(frame.joint_angles_rad)
         time.sleep(0.5)  # let the browser render the new pose
         views.append(canvas_pixels(page))
