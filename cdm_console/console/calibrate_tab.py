@@ -30,6 +30,7 @@ from cdm_console.calibration.procedure import ABORTED, ACTIVE, FAILED, FINISHED,
 from cdm_console.calibration.rig import PROCEDURE_SET, Rig
 from cdm_console.calibration.truth_check import truth_curve_mm
 from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
+from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
 from cdm_console.kits.lims_elbow import KIT
@@ -61,8 +62,7 @@ class CalibrateTab:
             self.active_md = gui.add_markdown("")
             self.live_choice = gui.add_dropdown("Live run uses", ("none",), hint="The live run's controller "
                                                 "knowledge: ideal, plant truth (oracle), the active or a saved one")
-            self._wizard = gui.add_folder("Wizard")
-            with self._wizard:
+            with filled_folder(gui, "Wizard") as self._wizard:
                 self.choice = gui.add_dropdown("Procedure", PROCEDURES)
                 self.real_time = gui.add_checkbox("Real-time motions", True,
                                                   hint="Run the slow motion tests and pushes at the rig's pace "
@@ -85,8 +85,7 @@ class CalibrateTab:
                                                                "simulation truth: true − ideal [mm]", dual=False),
                                             title="f_kin against the ideal (cable length)", scales=_scales(),
                                             height=180)
-            self._saved_folder = gui.add_folder("Saved calibrations")
-            with self._saved_folder:
+            with filled_folder(gui, "Saved calibrations") as self._saved_folder:
                 self.saved = gui.add_dropdown("Calibration", (NONE,))
                 self.saved_md = gui.add_markdown("")
                 self.activate_button = gui.add_button("Activate")

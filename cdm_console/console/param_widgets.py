@@ -20,6 +20,7 @@ from typing import Any
 
 import viser
 
+from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.labels import label_of
 from cdm_console.params import Param, ParamError
@@ -119,10 +120,9 @@ class ParamWidgets:
             groups.setdefault(p.group, []).append(p)
         for group, members in groups.items():
             if group_folders:
-                folder = gui.add_folder(group.replace("_", " ").capitalize())
-                self._folders.append(folder)
-                with folder:
+                with filled_folder(gui, group.replace("_", " ").capitalize()) as folder:
                     self._add_all(gui, members)
+                self._folders.append(folder)
             else:
                 self._add_all(gui, members)
 
@@ -230,6 +230,15 @@ class ParamWidgets:
         self.values[name] = stored
         if stored != value:
             self.show(name, stored)
+
+    def type_in(self, name: str, value: Any, client: viser.ClientHandle | None) -> Any:
+        """Apply a value typed as text (parsed already) at once and show it; raises `ParamError` if refused."""
+        with self._lock:
+            self._pending.pop(name, None)
+            self._applied_at[name] = self.clock()
+            stored = self._apply(name, value, client)
+            self.show(name, stored)
+            return stored
 
     def show(self, name: str, value: Any) -> None:
         """Display a value decided elsewhere (a snap-back, another panel); does not re-apply it."""

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import viser
 
+from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.panels.header import HeaderPanel
 from cdm_console.console.replay_charts import ReplayCharts
@@ -89,18 +90,18 @@ class SessionsTab:
         self._moving_slider = False
         self.charts: ReplayCharts | None = None
         with container:
-            with gui.add_folder("Record"):
+            with filled_folder(gui, "Record"):
                 self.name = gui.add_text("Name", "", hint="Letters, digits, '.', '_' or '-'; empty: automatic")
                 self.force = gui.add_checkbox("Overwrite existing", False)
                 self.record = gui.add_button("Record", icon=viser.Icon.PLAYER_RECORD, color="red")
                 self.record_status = gui.add_markdown("Not recording.")
-            with gui.add_folder("Stored sessions"):
+            with filled_folder(gui, "Stored sessions"):
                 self.choice = gui.add_dropdown("Session", (NONE,))
                 self.info = gui.add_markdown("")
                 self.actions = gui.add_button_group("Actions", ("Load", "Refresh", "Delete"))
                 self.overlay_choice = gui.add_dropdown("Overlay", (NONE,), hint="A second session drawn dashed")
                 self.download = gui.add_button_group("Download", ("CSV", "MCAP"))
-            with gui.add_folder("Replay") as self.replay_folder:
+            with filled_folder(gui, "Replay") as self.replay_folder:
                 self.replay_status = gui.add_markdown("No session loaded.")
                 self.timeline = gui.add_slider("Time (s)", 0.0, 1.0, 0.001, 0.0, disabled=True)
                 self.transport = gui.add_button_group("Playback", ("Play", "Pause", "Back to live"))

@@ -2,7 +2,10 @@
 
 The operator keeps one tab open while presets, resets and robot switches follow each other at
 max speed; then a second tab is opened and the run paused: every chart in both tabs shows the
-same time window and ends on the same sample, the one the server holds.
+same time window and ends on the same sample, the one the server holds. The robot switches
+happen on the Run tab, so the Presets tab's buttons are rebuilt while it is hidden: the folder
+holding them must still open when the tab is shown (it once stayed 0 px high, its buttons
+clipped under its border).
 """
 
 from __future__ import annotations
@@ -46,8 +49,6 @@ def showing_the_same(tabs: list[Page], app: ConsoleApp) -> bool:
     )
 
 
-@pytest.mark.skip(reason="open defect (issue 13): in one of two fresh-clone CI runs a bordered panel lay over the "
-                  "Presets buttons for 30 s and the click timed out; skipped so the landing is not left to chance")
 def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: ConsoleApp, browser: Browser,
                                                                     page: Page) -> None:
     runtime = console.runtime

@@ -11,6 +11,7 @@ from cdm_console.claims.cli import kit_claims
 from cdm_console.claims.evaluate import ClaimResult, judge_known, run_of
 from cdm_console.claims.expression import RunRef
 from cdm_console.claims.ledger import Claim
+from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import Refused, guarded
 from cdm_console.console.results import RunResult
 from cdm_console.console.runtime import Runtime
@@ -95,6 +96,8 @@ class PresetsPanel:
         self._buttons: list[viser.GuiButtonHandle] = []
         self._handles: list[viser.GuiMarkdownHandle | viser.GuiButtonHandle] = []
         self._shown: RunResult | None = None
+        self._robot: str | None = None
+        """The robot whose buttons are shown."""
         self._claims: tuple[Claim, ...] = ()
         self._known: dict[RunRef, dict[str, Any]] = {}
         """Metrics of the paper's runs that ended in this console, for the claims that compare runs."""
@@ -102,20 +105,25 @@ class PresetsPanel:
             gui.add_markdown("One click runs the paper's experiment live with the chosen controller; "
                              "its metrics appear below when it ends.")
             self._folder = gui.add_folder("Experiments")
+            """Stays empty: `rebuild` puts a filled one in its place."""
             self.results = gui.add_markdown(result_markdown(None))
             self.claims = gui.add_markdown("")
 
     def rebuild(self) -> None:
-        """A heading per experiment (its title where the kit gives one), a button per paper variant."""
-        for handle in self._handles:
-            handle.remove()
-        self._handles.clear()
-        self._buttons.clear()
+        """A heading per experiment (its title where the kit gives one), a button per paper variant.
+
+        Only when the robot changed: the buttons of the robot shown stay where the operator clicks.
+        """
         kit = self._runtime.kit
         assert kit is not None
+        if kit.name == self._robot:
+            return
+        self._robot = kit.name
+        self._handles.clear()
+        self._buttons.clear()
         self._claims = kit_claims(kit)
         self._known.clear()
-        with self._folder:
+        with filled_folder(self._gui, "Experiments", replaces=self._folder) as self._folder:
             for experiment in kit.experiments:
                 self._handles.append(self._gui.add_markdown(f"**{experiment_title(kit, experiment)}**"))
                 for variant in kit.variants(experiment) or [{}]:

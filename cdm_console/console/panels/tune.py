@@ -2,8 +2,9 @@
 
 Generated entirely from the run's `ParamSet` declarations and rebuilt whenever a new run is
 built; a change goes to the runtime and applies at the next control tick without stopping.
-Above the widgets, "Restore defaults" puts one parameter, one group or all of them back to the
-run's own values (the paper's variant where it sets one).
+Above the widgets, "Type a value" takes an exact value as text (garbage is refused, quoted) and
+"Restore defaults" puts one parameter, one group or all of them back to the run's own values
+(the paper's variant where it sets one).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from cdm_console.console.guard import guarded
 from cdm_console.console.param_widgets import ParamWidgets, Refused, param_label
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.sharing import Sharing
+from cdm_console.console.typed_value import TypedValue
 from cdm_console.params import ParamError
 
 EVERYTHING = "all parameters"
@@ -37,6 +39,7 @@ class TunePanel:
         self._sharing = sharing
         with container:
             self._intro = gui.add_markdown("")
+            self.typed = TypedValue(gui, lambda: self.widgets, on_refused, report)
             self.restore_choice = gui.add_dropdown("Restore", (EVERYTHING,),
                                                    hint="What to put back to the run's own values")
             self.restore_button = gui.add_button("Restore defaults", hint="Back to the experiment's values "
@@ -69,6 +72,7 @@ class TunePanel:
         with self._container:
             self.widgets = ParamWidgets(self._gui, declarations, values, self._apply, self._on_refused,
                                         apply_interval_s=self._apply_interval_s)
+        self.typed.rebuild()
 
     def restore(self, choice: str, client: viser.ClientHandle | None = None) -> dict[str, object]:
         """Put the chosen parameter(s) back to the run's own values; show them and say what changed."""
