@@ -37,6 +37,11 @@ from cdm_console.console.sharing_panel import SharingPanel
 from cdm_console.console.studies_tab import StudiesTab
 from cdm_console.registry import RobotKit, get_kit, robot_names
 
+CONTROL_WIDTH_PX = 460
+"""The control panel's width: its seven tabs on one row (they need about 435 px)."""
+PLOTS_WIDTH_PX = 400
+"""The live plots' panel: with the control panel, it leaves a 1280 px window the 3D view it had before."""
+
 
 class RateMeter:
     """Events per second over the last full second."""
@@ -149,16 +154,13 @@ class ConsoleApp:
         gui = server.gui
         gui.configure_theme(show_share_button=False, brand_color=(40, 110, 210), control_width="large")
         gui.main_panel.dock_left()
+        gui.main_panel.set_width(CONTROL_WIDTH_PX)
         gui.add_markdown("**cdm-console** — cable-driven manipulator operator console")
         self.header = HeaderPanel(gui)
         tabs = gui.add_tab_group()
-        run_tab = tabs.add_tab("Run", viser.Icon.PLAYER_PLAY)
-        tune_tab = tabs.add_tab("Tune", viser.Icon.ADJUSTMENTS)
-        presets_tab = tabs.add_tab("Presets", viser.Icon.LIST)
-        sessions_tab = tabs.add_tab("Sessions", viser.Icon.DATABASE)
-        calibrate_tab = tabs.add_tab("Calibrate", viser.Icon.RULER_MEASURE)
-        studies_tab = tabs.add_tab("Studies", viser.Icon.FLASK)
-        status_tab = tabs.add_tab("Status", viser.Icon.HEART_RATE_MONITOR)
+        # Words only, in a panel wide enough for the seven of them on one row (viser's "large" grows with the window).
+        run_tab, tune_tab, presets_tab, sessions_tab, calibrate_tab, studies_tab, status_tab = (
+            tabs.add_tab(name) for name in ("Run", "Tune", "Presets", "Sessions", "Calibrate", "Studies", "Status"))
         with run_tab:
             self.run_panel = RunPanel(gui, self.runtime, self._robots, self.settings, self.refuse, self.report,
                                       apply_interval_s=self._apply_interval_s)
@@ -182,7 +184,7 @@ class ConsoleApp:
         self.charts = ChartsPanel(gui, plots_window.add_tab("Live plots", viser.Icon.CHART_LINE), self.settings,
                                   self.refuse, apply_interval_s=self._apply_interval_s)
         plots_window.dock_right()
-        plots_window.set_width(460)
+        plots_window.set_width(PLOTS_WIDTH_PX)
 
     def _show_links(self, event: viser.GuiEvent) -> None:
         with self._scene_lock:  # not while the render thread replaces the scene (a robot switch)

@@ -333,6 +333,8 @@ def _step_text(p: Procedure, view: Any) -> str:
     if isinstance(p, ZeroOffsetCalibration):
         lines[0] += f" (round {p.round})"
     lines += [f"*Operator:* {view.instruction}", f"*System:* {view.system}"]
+    if "known_load_kg" in [i.name for i in view.inputs]:  # what Next will use, whatever the box was left showing
+        lines.append(f"*Known load used:* {p.params['known_load_kg']:g} kg")
     if view.status:
         lines.append(f"`{view.status}`")
     if view.state == FAILED:

@@ -12,6 +12,7 @@ import numpy as np
 import viser
 import viser.uplot as uplot
 
+from cdm_console.console.axis_view import AxisView, view_for
 from cdm_console.console.change_marks import MARK_SCALE, NO_CHANGES, Change, mark_scale, mark_series, with_marks
 from cdm_console.console.history import SignalHistory
 from cdm_console.sim.simulation import PlotSpec
@@ -35,6 +36,17 @@ def series_for(spec: PlotSpec, marks: str = NO_CHANGES) -> tuple[uplot.Series, .
     return (*result, mark_series(marks))
 
 
+def scales_for(view: AxisView) -> dict[str, uplot.Scale]:
+    """Sim time on x, the y values (a fixed range when flat), and the change marks' own 0..1 scale."""
+    y = uplot.Scale(auto=True) if view.flat is None else uplot.Scale(auto=False, range=view.flat)
+    return {"x": uplot.Scale(time=False, auto=True), "y": y, MARK_SCALE: mark_scale()}
+
+
+def shown_columns(columns: tuple[np.ndarray, ...], view: AxisView) -> tuple[np.ndarray, ...]:
+    """t, the signals as `view` shows them, and the marks (untouched)."""
+    return (columns[0], *(view.show(column) for column in columns[1:-1]), columns[-1])
+
+
 class PlotPanel:
     """The live charts of one run, placed in the GUI container active at creation."""
 
@@ -45,20 +57,24 @@ class PlotPanel:
         self._max_points = max_points
         self.handles: list[viser.GuiUplotHandle] = []
         self._marks: list[str] = []
+        self.views: list[AxisView] = []
+        """How each chart shows its y values (power of ten, offset, flat range)."""
         for spec, (columns, marks) in zip(specs, self.collect(history, window_s, changes), strict=True):
             if not columns[0].size:
                 columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 2))
+            view = view_for(np.concatenate(columns[1:-1]), AxisView())
             self._marks.append(marks)
+            self.views.append(view)
             self.handles.append(
                 gui.add_uplot(
-                    columns,
+                    shown_columns(columns, view),
                     series_for(spec, marks),
-                    title=f"{spec.title} [{spec.unit}]" if spec.unit else spec.title,
-                    scales={"x": uplot.Scale(time=False, auto=True), "y": uplot.Scale(auto=True),
-                            MARK_SCALE: mark_scale()},
+                    title=view.title(spec.title, spec.unit),
+                    scales=scales_for(view),
                     # The y axis gets room for labels such as −0.002; tick marks off, as in viser's default.
                     axes=(uplot.Axis(ticks=uplot.Axis_Ticks(show=False)),
                           uplot.Axis(size=64, ticks=uplot.Axis_Ticks(show=False))),
+                    padding=(12, 24, 0, 0),  # room above the plot for the top tick's label
                     height=170,
                 )
             )
@@ -74,8 +90,14 @@ class PlotPanel:
             if marks != self._marks[k]:  # a new change in the window: its legend entry names it
                 handle.series = series_for(self.specs[k], marks)
                 self._marks[k] = marks
-            if columns[0].size:
-                handle.data = columns
+            if not columns[0].size:
+                continue
+            view = view_for(np.concatenate(columns[1:-1]), self.views[k])
+            if view != self.views[k]:  # the data left what the axis showed well: a new title and scale
+                handle.title = view.title(self.specs[k].title, self.specs[k].unit)
+                handle.scales = scales_for(view)
+                self.views[k] = view
+            handle.data = shown_columns(columns, view)
 
     def remove(self) -> None:
         """Remove every chart."""

@@ -111,6 +111,8 @@ class Runtime:
         self._anchor: tuple[float, float] | None = None
         self._last_sample = (-math.inf, -math.inf)
         self._ticks = 0
+        self.passes = 0
+        """How many times the run thread has looked at the clock (paused or not): one that stands still is seen to."""
         self._tick_cost_s = 0.0
         self._rate_mark = (0.0, 0.0)
         self._achieved_speed = 0.0
@@ -228,6 +230,7 @@ class Runtime:
         while not self._stop.is_set():
             with self.lock:
                 delay = self._advance()
+                self.passes += 1
             self._wake.wait(delay)
             self._wake.clear()
 

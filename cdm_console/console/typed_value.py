@@ -37,31 +37,24 @@ class TypedValue:
         with filled_folder(gui, "Type a value"):
             form = gui.add_form(None)
             with form:
-                self.choice = gui.add_dropdown("Parameter", ("—",), hint="Which parameter the typed value is for")
-                self.text = gui.add_text("Value", "", hint="A number in the parameter's unit, e.g. 12.5 or 1.5e-3; "
-                                                           "Enter or Set applies it")
+                self.choice = gui.add_dropdown("Type for", ("—",), hint="Which parameter the typed value is for")
+                self.text = gui.add_text("Typed value", "", hint="A number in the parameter's unit, e.g. 12.5 "
+                                                                 "or 1.5e-3; Enter or Set applies it")
                 self.button = gui.add_button("Set", icon=viser.Icon.CHECK)
         submit = guarded(lambda event: self.submit(self.choice.value, self.text.value, event.client), on_refused,
                          what="Typed value")
         form.on_submit(submit)
         self.button.on_click(submit)
-        self.choice.on_update(guarded(lambda _: self._show_current(), on_refused, what="Typed value"))
 
     def rebuild(self) -> None:
-        """Offer the numeric parameters of the run now loaded, and show the first one's value."""
+        """Offer the numeric parameters of the run now loaded (the value in use is on each slider)."""
         widgets = self._widgets()
         assert widgets is not None
         self._names = {param_label(p): p.name for p in widgets.params.values() if p.kind in ("int", "float")}
         labels = tuple(self._names) or ("—",)
         self.choice.options = labels
-        self.choice.value = labels[0]
-        self._show_current()
-
-    def _show_current(self) -> None:
-        widgets = self._widgets()
-        name = self._names.get(self.choice.value)
-        if widgets is not None and name is not None:
-            self.text.value = f"{widgets.values[name]:g}"
+        if self.choice.value not in labels:
+            self.choice.value = labels[0]
 
     def submit(self, label: str, text: str, client: viser.ClientHandle | None = None) -> Any:
         """Parse `text` for the parameter labelled `label` and apply it; refuse it quoting `text`.

@@ -48,6 +48,20 @@ def canvas_pixels(page: Page) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
+def changed_fraction(before: np.ndarray, after: np.ndarray) -> float:
+    """The fraction of the 3D view's pixels that changed clearly between two captures."""
+    return float((np.abs(before.astype(int) - after.astype(int)).sum(axis=2) > 40).mean())
+
+
+def view_when(page: Page, condition: Callable[[np.ndarray], bool], timeout_s: float = 60.0) -> np.ndarray:
+    """The 3D view once `condition(pixels)` holds: the software renderer may draw a change seconds late."""
+    deadline = time.monotonic() + timeout_s
+    while not condition(pixels := canvas_pixels(page)):
+        assert time.monotonic() < deadline, "the 3D view never showed what was expected"
+        time.sleep(0.1)
+    return pixels
+
+
 def open_tab(page: Page, name: str) -> None:
     """Click one of the control panel's tabs."""
     page.get_by_role("tab", name=name).click()
@@ -66,6 +80,12 @@ def slider(page: Page, label: str) -> tuple[Locator, Locator]:
     """(the slider's thumb, its typed-value box) for a slider label such as 'τ_m — joint-torque bound [N·m]'."""
     uid = widget_id(page, label)
     return page.locator(f'[id="{uid}"] [role=slider]'), page.locator(f'[id="{uid}"] ~ div input')
+
+
+def text_box(page: Page, label: str) -> Locator:
+    """The text input of a labelled text field (viser's label points at the field, not at its input)."""
+    uid = widget_id(page, label)
+    return page.locator(f'label[for="{uid}"]').locator("xpath=../../..").locator("input")
 
 
 def choose(page: Page, label: str, option: str) -> None:

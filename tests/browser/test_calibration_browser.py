@@ -50,6 +50,7 @@ def walk_wizard(page: object, *, load_kg: float | None = None, max_clicks: int =
             field = page.get_by_label("Known load (kg)")
             field.fill(str(load_kg))
             field.press("Tab")
+            expect(page.get_by_text(f"Known load used: {load_kg:g} kg")).to_be_visible(timeout=20_000)
         saving = "Save and activate" in title
         if saving:
             expect(button).to_have_text("Save")

@@ -7,7 +7,6 @@ switching to Theorem 2 brings its gains and plots; a typed gain reaches the runn
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +15,7 @@ from playwright.sync_api import Page
 
 from cdm_console.console.app import ConsoleApp
 
-from .operator import canvas_pixels, choose, clear_notifications, client_of, open_tab, project, slider
+from .operator import choose, clear_notifications, client_of, open_tab, project, slider, view_when
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -41,8 +40,7 @@ def test_researcher_runs_the_cdsm_charging_path(console: ConsoleApp, page: Page,
     for point in (snap.tip_world_m, planned.points_world_m[0], planned.points_world_m[-1], actual.points_world_m[0]):
         x, y = project(camera, np.asarray(point).ravel(), box["width"], box["height"])
         assert 0.0 < x < box["width"] and 0.0 < y < box["height"], f"{point} is outside the view at ({x}, {y})"
-    time.sleep(1.0)
-    assert canvas_pixels(page).std() > 5.0, "the 3D view is blank"
+    view_when(page, lambda pixels: pixels.std() > 5.0)  # not blank
     clear_notifications(page)
     page.screenshot(path=screenshots / "console-cdsm.png")
 

@@ -16,10 +16,11 @@ import pytest
 from playwright.sync_api import Browser, Page
 
 from cdm_console.console.app import ConsoleApp
+from cdm_console.console.runtime import Runtime
 
 from .operator import (
-    canvas_pixels,
     caught_up,
+    changed_fraction,
     choose,
     clear_notifications,
     client_of,
@@ -29,6 +30,8 @@ from .operator import (
     project,
     pull,
     slider,
+    text_box,
+    view_when,
 )
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -52,23 +55,28 @@ def check_robot_rendered(page: Page, app: ConsoleApp, screenshots: Path) -> None
     """The 3D view is not blank, and hiding the links changes a good part of it: the robot is drawn."""
     assert app.scene is not None
     wait_for(lambda: app.scene is not None and app.scene.frames_drawn > 10)
-    time.sleep(1.0)
-    with_links = canvas_pixels(page)
-    assert with_links.std() > 5.0, "the 3D view is blank"
+    with_links = view_when(page, lambda pixels: pixels.std() > 5.0)  # not blank
     clear_notifications(page)
     page.screenshot(path=screenshots / "console.png")
     page.locator("label").filter(has_text="Show links").click()
-    time.sleep(1.0)
-    without_links = canvas_pixels(page)
+    view_when(page, lambda pixels: changed_fraction(with_links, pixels) > 0.005)  # hiding the links shows
     page.locator("label").filter(has_text="Show links").click()
-    changed = np.abs(with_links.astype(int) - without_links.astype(int)).sum(axis=2) > 40
-    assert changed.mean() > 0.005, f"hiding the links changed only {100 * changed.mean():.2f} % of the view"
+
+
+def held(runtime: Runtime) -> bool:
+    """The link has settled on the held angle (a second into the run, within 0.5° of θ_d)."""
+    rows = runtime.sim.record() if runtime.sim is not None else {"t": []}
+    return len(rows["t"]) > 0 and rows["t"][-1] > 1.0 and \
+        abs(rows["measurement.theta"][-1] - rows["reference.theta_d"][-1]) < np.radians(0.5)
 
 
 def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) -> None:
     runtime = console.runtime
     assert runtime.spec is not None and (runtime.spec.experiment, runtime.spec.controller) == ("exp1", "proposed")
     check_robot_rendered(page, console, screenshots)
+    tops = {round(page.get_by_role("tab", name=name, exact=True).bounding_box()["y"])
+            for name in ("Run", "Tune", "Presets", "Sessions", "Calibrate", "Studies", "Status")}
+    assert len(tops) == 1, "the control panel's tab bar wraps"  # its width is fixed: the same at 1600 px
     # It keeps running for the rest of the visit (Loop at end is on from the start); start from t = 0.
     assert runtime.loop_at_end and page.get_by_label("Loop at end").is_checked()
     page.get_by_role("button", name="Reset").click()
@@ -97,13 +105,31 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     wait_for(lambda: box.input_value() == "5")
     assert runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0
 
+    # Typed as text ("Type a value"), garbage is refused quoting what was typed; a number applies.
+    tau_m = "τ_m — joint-torque bound [N·m]"
+    choose(page, "Type for", tau_m)
+    typed = text_box(page, "Typed value")
+    for garbage in ("1e308", "5,5", "abc", "NaN", ""):
+        typed.fill(garbage)
+        typed.press("Enter")
+        sees(page, f'Refused "{garbage}" typed for {tau_m}')
+        assert runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0
+    typed.fill("7.5")
+    typed.press("Enter")
+    wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 7.5)
+    wait_for(lambda: box.input_value() == "7.5")  # the slider's box follows
+    typed.fill("5")
+    page.get_by_role("button", name="Set").click()
+    wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0)
+
     # Pause stops sim time; Start resumes it.
     open_tab(page, "Run")
     page.get_by_role("button", name="Pause").click()
     wait_for(lambda: runtime.status().paused)
     sees(page, "paused")
     t_paused = runtime.status().t
-    time.sleep(0.5)
+    passes = runtime.passes
+    wait_for(lambda: runtime.passes >= passes + 3)  # the run thread looked at the clock again, and again
     assert runtime.status().t == t_paused
     page.get_by_role("button", name="Start").click()
     wait_for(lambda: runtime.status().t > t_paused + 0.2)
@@ -132,7 +158,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     wait_for(lambda: runtime.status().t < 1.0)
     open_tab(page, "Status")
     sees(page, "No alarms")
-    time.sleep(1.0)  # the link settles on the held angle
+    wait_for(lambda: held(runtime))
     caught_up(page, console)  # and the view shows it there
     assert runtime.frame is not None and runtime.frame.tip_world_m is not None
     tip = np.asarray(runtime.frame.tip_world_m)
@@ -145,7 +171,6 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     assert runtime.status().t < 8.0, "too late in the run to drag for long"
     grab(page, at, lambda: runtime.drag_target is not None)
     pull(page, (at[0], at[1] + 10.0), (0.0, 150.0), seconds=1.5)
-    time.sleep(1.0)
     wait_for(lambda: runtime.frame is not None and runtime.frame.alarms)
     sees(page, "Alarms")
     page.get_by_text(re.compile(r"Pulling the tip with \d+\.\d N")).first.wait_for(state="visible", timeout=20_000)

@@ -6,7 +6,6 @@ Both come from `examples/` (installed by the README's test command), through ent
 from __future__ import annotations
 
 import re
-import time
 from collections.abc import Callable
 
 import pytest
@@ -15,7 +14,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from cdm_console.console.app import ConsoleApp
 
-from .operator import canvas_pixels, choose, open_tab, slider
+from .operator import choose, open_tab, slider, view_when
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -68,8 +67,7 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     wait_for(lambda: console.runtime.status().t > 0.5, timeout_s=60)
     snap = console.runtime.frame
     assert snap is not None and len(snap.cables) == 4 and min(c.tension_n for c in snap.cables) > 0.0
-    time.sleep(1.0)  # let the software renderer draw the new robot
-    assert canvas_pixels(page).std() > 5.0, "the 3D view is blank"
+    view_when(page, lambda pixels: pixels.std() > 5.0)  # not blank
     open_tab(page, "Tune")
     for group in ("joint loop", "cable loop", "trajectory", "plant truth"):
         sees(page, group)

@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import csv
 import re
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import numpy as np
 import pytest
 from console.conftest import wait_until
 from playwright.sync_api import Browser, Page, expect
@@ -23,7 +21,7 @@ from cdm_console.sessions.session import load_session
 from cdm_console.sim.simulation import Snapshot
 
 from .conftest import VIEWPORT
-from .operator import canvas_pixels, choose, open_console, open_tab, slider, widget_id
+from .operator import canvas_pixels, changed_fraction, choose, open_console, open_tab, slider, view_when, widget_id
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
 
@@ -96,7 +94,7 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
 
     # Scrub: click a quarter of the way along the timeline, then three quarters.
     track = page.locator(f'[id="{widget_id(page, "Time (s)")}"]').bounding_box()
-    views, poses = [], []
+    views, poses = [canvas_pixels(page)], []
     for fraction in (0.25, 0.75):
         page.mouse.click(track["x"] + fraction * track["width"], track["y"] + track["height"] / 2)
         replay = tab.replay
@@ -109,10 +107,9 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
                    == session.frames.snapshot(session.frames.index_at(replay.t)).joint_angles_rad)  # noqa: B023
         frame = session.frames.snapshot(session.frames.index_at(replay.t))
         poses.append(frame.joint_angles_rad)
-        time.sleep(0.5)  # let the browser render the new pose
-        views.append(canvas_pixels(page))
-    changed = np.abs(views[0].astype(int) - views[1].astype(int)).sum(axis=2) > 40
-    assert poses[0] != poses[1] and changed.mean() > 0.0005, "scrubbing did not move the robot in the 3D view"
+        # the browser draws the new pose: the view moves away from the one before this scrub
+        views.append(view_when(page, lambda pixels: changed_fraction(views[-1], pixels) > 0.0005))
+    assert poses[0] != poses[1]
 
     # Download the CSV from the browser: one header row with units.
     with page.expect_download(timeout=30_000) as download_info:

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import pytest
 
 from cdm_console.console.app import ConsoleApp
 from cdm_console.console.change_marks import NO_CHANGES, with_marks
@@ -32,6 +35,33 @@ def test_the_live_charts_mark_a_gain_change(app: ConsoleApp) -> None:
 
     def marked() -> bool:
         handle = app.charts.plots.handles[0] if app.charts.plots else None
+        return handle is not None and handle.data[-1].max() == 1.0 and "→ 80 at" in handle.series[-1]["label"]
+
+    wait_until(marked)
+
+
+def test_a_replay_marks_the_change_recorded_in_its_session(app: ConsoleApp, tmp_path: Path,
+                                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("CDM_CONSOLE_SESSIONS", str(tmp_path))
+    tab = app.sessions
+    tab.name.value = "marked"
+    tab.record.value = True  # click: record
+    app.runtime.resume()  # at 1×: the recorded frames (the replay charts' samples) come at the drawing rate
+    wait_until(lambda: app.runtime.status().t >= 0.3)
+    app.runtime.set_param("kp", 80.0)
+    wait_until(lambda: app.runtime.status().t >= 0.8)
+    wait_until(lambda: "Recording" in tab.record_status.content)
+    tab.record.value = True  # click again: stop
+    app.runtime.pause()
+    assert tab.writer is None
+    tab.choice.value = "marked"
+    tab.actions.value = "Load"
+    replay = tab.replay
+    assert replay is not None and tab.charts is not None
+    tab.timeline.value = replay.t_end  # scrub to the end: the whole session is drawn
+
+    def marked() -> bool:
+        handle = tab.charts.handles[0][1] if tab.charts and tab.charts.handles else None
         return handle is not None and handle.data[-1].max() == 1.0 and "→ 80 at" in handle.series[-1]["label"]
 
     wait_until(marked)

@@ -49,7 +49,8 @@ def test_pause_stops_sim_time_and_resume_restarts_it(runtime: Runtime) -> None:
     wait_until(lambda: runtime.status().t > 0.05)
     runtime.pause()
     t_paused = runtime.status().t
-    time.sleep(0.2)
+    passes = runtime.passes
+    wait_until(lambda: runtime.passes >= passes + 3)  # the run thread looked at the clock again, and again
     assert runtime.status().t == t_paused
     runtime.resume()
     wait_until(lambda: runtime.status().t > t_paused + 0.05)

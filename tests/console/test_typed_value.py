@@ -29,7 +29,6 @@ def test_a_typed_number_applies_and_moves_the_slider(app: ConsoleApp) -> None:
     label = param_label(sim.params.declaration("tau_m"))
     assert label in app.tune.typed.choice.options
     app.tune.typed.choice.value = label
-    assert float(app.tune.typed.text.value) == sim.params.as_dict()["tau_m"]  # the box starts at the current value
     app.tune.typed.text.value = " 3.5 "
     app.tune.typed.button.value = "Set"  # as the page's click sends it
     wait_until(lambda: app.tune.widgets is not None and app.tune.widgets.values["tau_m"] == 3.5)

@@ -123,7 +123,7 @@ class PresetsPanel:
         self._buttons.clear()
         self._claims = kit_claims(kit)
         self._known.clear()
-        with filled_folder(self._gui, "Experiments", replaces=self._folder) as self._folder:
+        with self._container, filled_folder(self._gui, "Experiments", replaces=self._folder) as self._folder:
             for experiment in kit.experiments:
                 self._handles.append(self._gui.add_markdown(f"**{experiment_title(kit, experiment)}**"))
                 for variant in kit.variants(experiment) or [{}]:
