@@ -50,8 +50,10 @@ def print_tables(kit: Any, *, calibration: str = "none", as_json: bool = False, 
         print(json.dumps(rows))
         return 0
     for experiment in kit.experiments:
-        title = _entry(kit, experiment).get("title", experiment)
-        print(f"\n{title}   (calibration: {calibration}; paper values in brackets)")
+        entry = _entry(kit, experiment)
+        window = entry.get("mae_window_s")
+        over = f"; *_window: over {window[0]:g}-{window[1]:g} s" if window else ""
+        print(f"\n{entry.get('title', experiment)}   (calibration: {calibration}; paper values in brackets{over})")
         for row in (r for r in rows if r["experiment"] == experiment):
             variant = ", ".join(f"{k}={v:g}" for k, v in row["variant"].items()) or "-"
             cells = []

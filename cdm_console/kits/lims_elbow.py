@@ -36,7 +36,7 @@ class LimsKit:
     default_controller = "proposed"
     default_experiment = "exp1"
     #: Metrics of `cdm-console run --experiment all --table` (the paper's, plus bound and slack summaries).
-    #: Table III is shown both over the whole run and over the steady window (`mae_window_s`, 1.8-6 s).
+    #: Table III is shown both over the whole run and over the steady window (the experiment's `mae_window_s`).
     table_metrics = ("mae_deg", "mae_deg_window", "max_abs_err_deg", "tau_hat_min_nm", "tau_hat_max_nm",
                      "tau_hat_min_nm_window", "tau_hat_max_nm_window", "tau_exceed_s", "tau_exceed_max_nm",
                      "sigma_saturated_s", "min_tension_n", "min_tension_n_window", "below_f0_s", "q_tilde_max_deg",

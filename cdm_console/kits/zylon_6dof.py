@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from cdm_console.model.robot_file import RobotFileError
-from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description
+from cdm_console.model.zylon.description import ROBOT_DIR, ZylonDescription, load_description, run_length_s
 from cdm_console.params import Param, ParamError, ParamSet, require_choice
 from cdm_console.sim.zylon.parameters import declared_params
 from cdm_console.sim.zylon.simulation import ZylonSimulation
@@ -55,7 +55,10 @@ class ZylonKit:
     def experiment(self, name: str) -> dict[str, Any]:
         """The experiment's entry, in the shape the tables expect (title and controllers)."""
         self._check(name, self.default_controller)
-        return {"title": "Section 2.6.2: random steps, 450 s, K_p3 = K_p4 = I. Assumed as in the paper's simulation: "
+        d = self.description
+        length = run_length_s(d.hold_s, d.step_interval_s, d.last_interval_s, d.steps)
+        return {"title": f"Section 2.6.2: random steps, {length:g} s, K_p3 and K_p4 as Section 4.2. "
+                         "Assumed as in the paper's simulation: "
                          "plant = controller's model (Table 1's mean cables) and the exact full state read in "
                          "continuous time; the variants draw the cables within Table 1 or sample the sensors",
                 "controllers": list(CONTROLLERS)}

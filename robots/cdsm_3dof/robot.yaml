@@ -78,7 +78,7 @@ sensors:
 
 rates:
   control_period: {value: 4, unit: ms, source: "Sec. 6.1: 4 ms control cycle (load cells and joint encoders)"}
-  plant_step: {value: 1, unit: ms, source: "simulation choice: halving it changes the mean path error by < 3 % (tested)"}
+  plant_step: {value: 1, unit: ms, source: "assumption: a simulation choice; halving it changes the mean path error by < 3 % (tested)"}
 
 tensions:
   t_min: {value: 100, unit: N, source: "assumption: lower bound of the distribution; 20 N let the start transient slacken cables (tracking error of the ball-screw loop)"}
@@ -103,7 +103,7 @@ path:
   centre_y: {value: 300, unit: mm, source: "assumption: as centre_x; planar y is the world's z"}
   arc_duration: {value: 5, unit: s, source: "Sec. 6.2.3: the line starts at about t = 5 s"}
   line_length: {value: 100, unit: mm, source: "assumption: pre-plugging to plugging distance"}
-  line_duration: {value: 3, unit: s, source: "assumption"}
+  line_duration: {value: 3, unit: s, source: "assumption: the line segment lasts 3 s (the paper gives no duration)"}
   initial_error: {value: 0.15, unit: rad, source: "Sec. 6.2.2: q(0) = q_d(0) + 0.15 on each joint"}
 
 # Controller presets: names and units of the declared parameters (cdm_console/control/cdsm/).

@@ -35,7 +35,7 @@ sensors:
 rates:
   joint_loop: {value: 1000, unit: Hz, source: "Sec. IV: joint loop on the PC at about 1000 Hz"}
   drive: {value: 10000, unit: Hz, source: "Sec. IV: Elmo drive, cyclic synchronous position mode at 10 kHz"}
-  plant: {value: 10000, unit: Hz, source: "simulation choice: RK4 at the drive rate; halving it changes Exp 1 MAE by < 2 % (tested)"}
+  plant: {value: 10000, unit: Hz, source: "assumption: a simulation choice, RK4 at the drive rate; halving it changes Exp 1 MAE by < 2 % (tested)"}
 
 nominal:
   inertia_com: {value: 0.1, unit: "kg·m²", source: "Appendix: nominal J_c"}
@@ -89,7 +89,9 @@ experiments:
       mae_deg_window: {proposed: [null, null, 0.112], pid: [null, null, 0.194], kinematics: [null, null, 0.273]}
       tau_hat_min_nm: &table3_min {proposed: [-3.42, -3.49, -3.57], pid: [-3.40, -3.93, -4.65], kinematics: [-3.44, -3.99, -4.58]}
       tau_hat_max_nm: &table3_max {proposed: [-2.47, -2.08, -0.18], pid: [-2.52, -2.09, -0.93], kinematics: [-2.31, -1.84, -0.75]}
-      # Table III read over the steady window the figures show (mae_window_s), beside the whole run:
+      # Table III read over 1.8-6 s (mae_window_s), beside the whole run: the window in which the paper
+      # calls the motion approximately periodic (Table II's last column). Figs. 5-6 span the whole 0-6 s,
+      # whose start from rest (theta_d'(0) != 0) the sim's whole-run range includes:
       tau_hat_min_nm_window: *table3_min
       tau_hat_max_nm_window: *table3_max
   exp3:

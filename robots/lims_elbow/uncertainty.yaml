@@ -6,6 +6,6 @@ source: "paper 000 Sec. IV and Appendix: the controller assumes the nominal k an
 draw:
   k_true: {distribution: uniform_about_default, fraction: 0.2, source: "Sec. IV: 'k is around 30 N/mm'; assumption: within 20 %"}
   damping_nms: {distribution: uniform_about_default, fraction: 1.0, source: "assumption: B_0 is not given; between 0 and twice the assumed value"}
-  true_fkin_scale: {distribution: normal_about_default, fraction: 0.5, source: "issue 2's f_kin scale error; assumption: std half of it"}
-  true_fkin_offset_mm: {distribution: normal_about_default, fraction: 0.5, source: "issue 2's f_kin offset; assumption: std half of it"}
-  true_fkin_ripple_mm: {distribution: normal_about_default, fraction: 0.5, source: "issue 2's f_kin ripple; assumption: std half of it"}
+  true_fkin_scale: {distribution: normal_about_default, fraction: 0.5, source: "assumption: std half of the plant's f_kin scale error (robot.yaml, plant_truth.true_fkin_scale)"}
+  true_fkin_offset_mm: {distribution: normal_about_default, fraction: 0.5, source: "assumption: std half of the plant's f_kin offset (robot.yaml, plant_truth.true_fkin_offset)"}
+  true_fkin_ripple_mm: {distribution: normal_about_default, fraction: 0.5, source: "assumption: std half of the plant's f_kin ripple (robot.yaml, plant_truth.true_fkin_ripple)"}

@@ -64,14 +64,14 @@ claims:
     where: "Section 4.2, eq. (46)"
     check: "random_steps.full_state.gains_satisfy_46"
   - id: random_steps.drawn_cables.error_below_1e-3
-    why: "With true cables drawn within Table 1's uncertainty the controller's N_x(q*) of (15) uses the mean K_1, K_3, c_2, c_3: the equilibrium strains it commands differ from the ones that hold g(q*) on the drawn cables, and u* of (14) is the mean creep rate of c_2, so the anchors creep at a slightly wrong rate; the arm settles at a steady offset (measured with cable_seed 1: 0.993e-3 rad, constant from 15 s to 30 s after a step; 1.28e-3 rad at the worst equilibrium), at or above the 1e-3 criterion; the law has no integral action to remove it, so the 2 % settling band is never reached."
+    why: "With true cables drawn within Table 1's uncertainty the controller's N_x(q*) of (15) uses the mean K_1, K_3, c_2, c_3: the equilibrium strains it commands differ from the ones that hold g(q*) on the drawn cables, and u* of (14) is the mean creep rate of c_2, so the anchors creep at a slightly wrong rate; the arm settles at a steady offset above the 1e-3 criterion: 1.39e-3 rad at the worst equilibrium with cable_seed 1 (this run), 1.86e-3 and 3.27e-3 rad with seeds 2 and 3; the law has no integral action to remove it, so the 2 % settling band is never reached (settling time = the whole interval, 30 s; 105 s with seed 3)."
     claim: "with the plant's cables drawn within Table 1's uncertainty the error still falls below 1e-3 rad"
     where: "Section 2.6.2 (the paper simulates plant = model only; this variant tests the robustness it implies)"
     value: "random_steps[cable_draw=true].full_state.final_err_max_rad"
     paper: 0.001
     check: "value < paper"
   - id: random_steps.drawn_cables.v_non_increasing
-    why: "V of (20)-(25) is built on the model's cable parameters and target x*; with drawn cables the plant's equilibrium is not x*, so V tends to a positive value and rises toward it (by 0.08 of V at the step) after its initial fall; the proof's V-dot <= 0 assumes plant = model."
+    why: "V of (20)-(25) is built on the model's cable parameters and target x*; with drawn cables the plant's equilibrium is not x*, so V tends to a positive value and rises toward it after its initial fall: by 0.082 of V at the step with cable_seed 1 (this run), 0.106 and 0.142 with seeds 2 and 3; the proof's V-dot <= 0 assumes plant = model."
     claim: "with drawn cables V still never increases along a step"
     where: "Section 3 (the paper's proof assumes the model's cable parameters)"
     value: "random_steps[cable_draw=true].full_state.v_increase_max"

@@ -9,8 +9,11 @@ from __future__ import annotations
 import pytest
 
 from cdm_console.claims.cli import check_robot
-from cdm_console.claims.evaluate import ClaimResult
+from cdm_console.claims.evaluate import ClaimResult, needed_runs, run_of
 from cdm_console.claims.readme import stale
+from cdm_console.kits.lims_elbow import KIT
+from cdm_console.sim.runner import run_to_end
+from cdm_console.tables import run_job, table_jobs
 
 from .conftest import README, run
 
@@ -59,3 +62,39 @@ def test_exp4_oracle_keeps_the_torque_bound(tau_m: float) -> None:
     metrics = run("exp4", "proposed", calibration="oracle", tau_m=tau_m)
     assert metrics["tau_exceed_s"] == 0.0
     assert max(abs(metrics["tau_hat_min_nm"]), abs(metrics["tau_hat_max_nm"])) <= tau_m
+
+
+def test_the_table_and_the_ledger_agree(results: dict[str, ClaimResult]) -> None:
+    """`run --experiment all --table` lists every paper run the ledger checks, and a row computed as the
+    table computes it gives the ledger's numbers and the same paper number."""
+    table_runs = {run_of(e, c, v) for e, c, v in table_jobs(KIT)}
+    claims = [r.claim for r in results.values()]
+    variant_keys = {e: {k for v in KIT.variants(e) for k in v} for e in KIT.experiments}
+    paper_runs = [r for r in needed_runs(claims)
+                  if r.calibration == "none" and set(r.overrides) <= variant_keys[r.experiment]]
+    assert paper_runs and [r.label() for r in paper_runs if r not in table_runs] == []
+    row = run_job("lims_elbow", "exp3", "proposed", {}, "none")
+    assert row["health"] == "ok"
+    compared = 0
+    for result in results.values():
+        for ref in result.claim.refs:
+            if ref.run == run_of("exp3", "proposed", {}):
+                assert result.numbers[ref.label()] == row["metrics"][ref.metric], ref.label()
+                compared += 1
+    assert compared >= 4
+    claim = results["exp3.min_tension.proposed"].claim
+    assert KIT.paper_values("exp3", "proposed", {})["min_tension_n"] == claim.paper == 11.08
+
+
+def test_exp5_held_torque_is_the_bound_scaled_by_k_over_kbar() -> None:
+    """The why of exp5.stick_held: held at an unbreakable stick, sigma = -tau_m and (q_tilde -> 0, true
+    f_kin known) the cables realise (k / kbar) tau_m (eq. 13 with kbar in q_d), here 30/46 x 5.7 N·m;
+    beyond gravity that presses the tip far harder than the 1.2-3 N the paper's stick bears."""
+    sim = KIT.build("exp5", "proposed", overrides={"stick_break_n": 100.0}, calibration="oracle")
+    run_to_end(sim)
+    rec = sim.record()
+    held = (rec["t"] > 3.0) & (rec["t"] < 4.0)
+    k, kbar, tau_m = sim.params["k_true"], sim.params["kbar"], sim.params["tau_m"]
+    assert rec["measurement.tau_hat"][held] == pytest.approx(-k / kbar * tau_m, abs=0.02)
+    assert rec["truth.contact_force"][held].min() > 8.0
+    assert not sim.metrics()["stick_broken"]

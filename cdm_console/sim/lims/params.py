@@ -3,7 +3,9 @@
 Groups: the torque bound, the load, the plant's truth (never read by a controller), the rig's
 non-idealities (each off by default), the disturbances (scripted hand, stick) and integration.
 Where the robot file has the number (plant truth, the rig's sensor values, the tip distance) it
-comes from the file: `rig_params(description)` builds the declarations from it.
+comes from the file: `rig_params(description)` builds the declarations from it. The experiments'
+numbers (tau_m, the stick, the hand's sweep) live in the robot file's experiments only: the
+defaults here are neutral (loosest bound, an unbreakable stick at 0 deg) and every experiment sets its own.
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import Param, ParamError
 
 LIMIT_PARAMS: tuple[Param, ...] = (
-    Param("tau_m", 13.8, "N·m", 0.5, 20.0, 0.1, "Joint-torque bound tau_m of sigma (eq. 7); monitored for all",
+    Param("tau_m", 20.0, "N·m", 0.5, 20.0, 0.1,
+          "Joint-torque bound tau_m of sigma (eq. 7); monitored for all (each experiment sets the paper's)",
           group="limits"),
 )
 
@@ -73,15 +76,16 @@ def nonideal_params(d: LimsDescription) -> tuple[Param, ...]:
 DISTURBANCE_PARAMS: tuple[Param, ...] = (
     Param("drag_amplitude_deg", 0.0, "deg", 0.0, 60.0, 1.0,
           "Scripted hand: amplitude of the hand's sweep (0 = no scripted hand)", group="disturbance"),
-    Param("drag_period_s", 10.0, "s", 1.0, 60.0, 0.5, "Scripted hand: duration of one sweep (up and down)",
-          group="disturbance"),
+    Param("drag_period_s", 20.0, "s", 1.0, 60.0, 0.5,
+          "Scripted hand: duration of one sweep (up and down; Exp 4 sets its own)", group="disturbance"),
     Param("drag_start_s", 1.0, "s", 0.0, 60.0, 0.5, "Scripted hand: start time", group="disturbance"),
     Param("hand_stiffness", 400.0, "N/m", 10.0, 5000.0, 10.0, "Hand (drag) spring stiffness", group="disturbance"),
     Param("hand_damping", 4.0, "N·s/m", 0.0, 100.0, 0.5, "Hand (drag) damping", group="disturbance"),
     Param("stick_enabled", False, description="Place the stick obstacle", group="disturbance"),
-    Param("stick_angle_deg", 14.74, "deg", -80.0, 80.0, 0.1, "Joint angle at which the link meets the stick",
-          group="disturbance"),
-    Param("stick_break_n", 3.0, "N", 0.1, 100.0, 0.1, "Force at which the stick breaks", group="disturbance"),
+    Param("stick_angle_deg", 0.0, "deg", -80.0, 80.0, 0.1,
+          "Joint angle at which the link meets the stick (Exp 5 sets the paper's)", group="disturbance"),
+    Param("stick_break_n", 100.0, "N", 0.1, 100.0, 0.1,
+          "Force at which the stick breaks (Exp 5 sets the paper's strength)", group="disturbance"),
     Param("stick_stiffness", 2000.0, "N/m", 100.0, 1.0e5, 100.0,
           "Contact stiffness of the stick at the tip (a 30 mm wooden stirrer cantilever: about 2 kN/m)",
           group="disturbance"),
@@ -91,7 +95,6 @@ INTEGRATION_PARAMS: tuple[Param, ...] = (
     Param("plant_substeps", 1, "", 1, 16, 1, "Plant RK4 steps per drive period (1 = 10 kHz)",
           group="integration", integer=True, live=False),
 )
-
 
 
 def rig_params(d: LimsDescription) -> tuple[Param, ...]:
