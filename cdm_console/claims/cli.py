@@ -46,10 +46,13 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
     if path is None:
         return ()
     from cdm_console.claims.evaluate import check_against  # the check expressions: only when claims are read
+    from cdm_console.claims.robot_values import resolve
+    from cdm_console.model.robot_file import load_yaml
 
     claims = load_claims(path)
     check_against(claims, kit, str(path))
-    return tuple(with_paper_number(claim, kit, str(path)) for claim in claims)
+    data = load_yaml(path)
+    return tuple(with_paper_number(resolve(claim, data, kit, str(path)), kit, str(path)) for claim in claims)
 
 
 def with_paper_number(claim: Claim, kit: Any, where: str) -> Claim:

@@ -2,7 +2,8 @@
 
 A run reference names one metric of one run: ``EXPERIMENT[NAME=VALUE, ...].CONTROLLER.METRIC``,
 e.g. ``exp1[load_kg=0.7].proposed.mae_deg``; the bracket (optional) holds the run's parameter
-values in their declared units (``calibration=oracle`` picks the knowledge mode). Around the
+values in their declared units (``calibration=oracle`` picks the knowledge mode; ``@SECTION.FIELD``
+stands for the robot file's number there, see `cdm_console.claims.robot_values`). Around the
 references a check may use numbers, ``value`` and ``paper`` (the claim's own two numbers),
 ``+ - * /``, comparisons (chained), ``and or not``, and ``abs min max``. Nothing else parses.
 """
@@ -20,6 +21,8 @@ import yaml
 
 _REF = re.compile(r"(?P<experiment>[A-Za-z_]\w*)(?:\[(?P<variant>[^\]]*)\])?\.(?P<controller>[A-Za-z_]\w*)"
                   r"\.(?P<metric>[A-Za-z_]\w*)")
+ROBOT_VALUE = re.compile(r"@[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)+")
+"""A variant value naming a number of the robot file (``@sensors.joint_encoder_bits``)."""
 _FUNCTIONS = {"abs": abs, "min": min, "max": max}
 _NODES = (ast.Expression, ast.Compare, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.Constant, ast.Name, ast.Load,
           ast.Call, ast.And, ast.Or, ast.Not, ast.USub, ast.UAdd, ast.Add, ast.Sub, ast.Mult, ast.Div,
@@ -95,6 +98,12 @@ def parse_variant(text: str) -> tuple[tuple[str, Any], ...]:
         name, sep, value = item.partition("=")
         if not sep or not re.fullmatch(r"[A-Za-z_]\w*", name.strip()) or not value.strip():
             raise ExpressionError(f"run variant {text!r}: expected NAME=VALUE[, NAME=VALUE...], got {item!r}")
+        if value.strip().startswith("@"):
+            if not ROBOT_VALUE.fullmatch(value.strip()):
+                raise ExpressionError(f"run variant {text!r}: {name.strip()}: expected @SECTION.FIELD of the "
+                                      f"robot file, got {value.strip()!r}")
+            pairs.append((name.strip(), value.strip()))
+            continue
         parsed = yaml.safe_load(value.strip())
         if not isinstance(parsed, (int, float, bool, str)):
             raise ExpressionError(f"run variant {text!r}: {name.strip()}: expected a number, true/false or a word")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -114,3 +115,43 @@ def test_the_table_and_the_claims_run_the_same_runs_the_same_way() -> None:
     assert table <= named  # every table cell of the paper's controllers is checked by at least one claim
     cell = run_job("lims_elbow", "exp5", "pid", {}, "none")
     assert {**cell["metrics"], "health": cell["health"]} == run_metrics("lims_elbow", "exp5", {}, "pid")
+
+
+def _ledger_with(tmp_path: Path, variant: str) -> Path:
+    """A copy of the LIMS robot file whose only claim runs exp4 with `variant`."""
+    from cdm_console.kits.lims_elbow import KIT
+
+    text = KIT.robot_file.read_text(encoding="utf-8").split("\nclaims:\n")[0]
+    claim = (f'\nclaims:\n  - {{id: c1, claim: "rig", where: "Sec. IV", '
+             f'value: "exp4[{variant}].proposed.q_tilde_max_deg", check: "value > 0"}}\n')
+    shutil.copytree(KIT.robot_file.parent, tmp_path / "lims", dirs_exist_ok=True)
+    path = tmp_path / "lims" / "robot.yaml"
+    path.write_text(text + claim, encoding="utf-8")
+    return path
+
+
+def test_a_variant_may_name_the_robot_files_number(tmp_path: Path) -> None:
+    """`@sensors.joint_encoder_bits` reads the rig's value where it lives (one home), in its unit."""
+    from cdm_console.claims.cli import kit_claims
+    from cdm_console.kits.lims_elbow import KIT
+
+    path = _ledger_with(tmp_path, "joint_encoder_bits=@sensors.joint_encoder_bits, "
+                                  "tension_resolution_n=@sensors.tension_resolution")
+    (claim,) = kit_claims(KIT.with_robot_file(path))
+    d = KIT.description
+    assert claim.runs[0].overrides == {"joint_encoder_bits": d.joint_encoder_bits,
+                                       "tension_resolution_n": d.tension_resolution_n}
+
+
+@pytest.mark.parametrize(("variant", "message"), [
+    ("joint_encoder_bits=@sensors.no_such_field", r"expected a \{value, unit\} entry"),
+    ("tension_resolution_n=@geometry.rho", r"the robot file gives it in 'mm', the parameter is in 'N'"),
+    ("joint_encoder_bits=@sensors", r"expected @SECTION\.FIELD"),
+])
+def test_a_bad_robot_file_reference_is_one_line(tmp_path: Path, variant: str, message: str) -> None:
+    from cdm_console.claims.cli import kit_claims
+    from cdm_console.kits.lims_elbow import KIT
+
+    with pytest.raises(ClaimsError, match=message) as error:
+        kit_claims(KIT.with_robot_file(_ledger_with(tmp_path, variant)))
+    assert "\n" not in str(error.value) and "c1" in str(error.value)
