@@ -137,7 +137,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     if writer is not None:
         writer.close(complete=True, ended_by="end" if sim.health.ok else "diverged")
         if writer.discarded:
-            print(f"cdm-console: session {args.save!r} discarded: the run recorded no rows", file=sys.stderr)
+            kept = "; the session saved before under that name is kept" if writer.path.exists() else ""
+            print(f"cdm-console: session {args.save!r} discarded: the run recorded no rows{kept}", file=sys.stderr)
     result = {
         "robot": sim.robot,
         "experiment": experiment,

@@ -23,6 +23,10 @@ META_FILE = "session.yaml"
 #: Names under the root that belong to other features (calibrations live in sessions/calibrations/).
 RESERVED_NAMES = frozenset({"calibrations", "studies"})
 
+#: Hidden folders beside a session being overwritten: `.<name>.new-*` holds the new recording until its
+#: first rows are on disk, `.<name>.old-*` the old session for the instant of the swap (see `writer`).
+STAGING_MARK, RETIRED_MARK = ".new-", ".old-"
+
 _NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
 
 
@@ -74,7 +78,8 @@ def session_names(root: str | Path | None = None) -> list[str]:
     base = sessions_root(root)
     if not base.is_dir():
         return []
-    return sorted(p.name for p in base.iterdir() if p.name not in RESERVED_NAMES and (p / META_FILE).is_file())
+    return sorted(p.name for p in base.iterdir()
+                  if is_safe_name(p.name) and p.name not in RESERVED_NAMES and (p / META_FILE).is_file())
 
 
 def remove_session(name: str, root: str | Path | None = None) -> Path:

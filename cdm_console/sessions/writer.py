@@ -9,12 +9,18 @@ the console): the flush happens at the first update at least 0.5 s after the las
 chunk ends at the row of its update. On other ticks it only reads `sim.t`. A reset of the run
 (time going back, or the record no longer holding the last row taken) ends the session.
 `close()` takes and writes the rest and marks the session complete.
+
+Overwriting (`force`) records into a hidden `.<name>.new-*` folder beside the old session and swaps
+it into place only once its first rows are on disk, so a new session that ends empty (and is
+discarded) leaves the old one as it was.
 """
 
 from __future__ import annotations
 
 import datetime as dt
+import os
 import shutil
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -33,7 +39,7 @@ from cdm_console.sessions.format import (
     write_yaml_atomic,
 )
 from cdm_console.sessions.frames import FrameBuffer
-from cdm_console.sessions.store import META_FILE, SessionError, session_dir
+from cdm_console.sessions.store import META_FILE, RETIRED_MARK, STAGING_MARK, SessionError, session_dir
 from cdm_console.sim.simulation import Simulation
 
 Authors = Callable[[int], "dict[str, Any] | None"]
@@ -53,10 +59,13 @@ class SessionWriter:
     """One session being recorded from one simulation; open with `SessionWriter.open`."""
 
     def __init__(self, sim: Simulation, path: Path, *, flush_interval_s: float, frame_interval_s: float,
-                 authors: Authors | None = None) -> None:
+                 authors: Authors | None = None, staging: Path | None = None) -> None:
         self.sim = sim
         self._authors = authors
         self.path = path
+        """The session's folder (while an overwrite is not yet committed, the old session's)."""
+        self._dir = staging or path
+        """Where the files are written: `staging` until the first rows replace the old session."""
         self.flush_interval_s = flush_interval_s
         self.frame_interval_s = frame_interval_s
         self.closed = False
@@ -101,7 +110,7 @@ class SessionWriter:
             "t_end": None,
             "metrics": None,
         }
-        write_yaml_atomic(path / META_FILE, self.meta)
+        write_yaml_atomic(self._dir / META_FILE, self.meta)
 
     @classmethod
     def open(
@@ -115,16 +124,20 @@ class SessionWriter:
         frame_interval_s: float = 0.02,
         authors: Authors | None = None,
     ) -> SessionWriter:
-        """Start recording `sim` as session `name`; refuses an existing name unless `force`."""
+        """Start recording `sim` as session `name`; refuses an existing name unless `force` (the old session is
+        replaced once the new one has rows)."""
         path = session_dir(name, root)
+        staging = None
         if path.exists():
             if not force:
                 raise SessionError(f"session {name!r} already exists in {path.parent}; use --force to overwrite it")
             if not (path / META_FILE).is_file():
                 raise SessionError(f"{path} exists and is not a session; refusing to overwrite it")
-            shutil.rmtree(path)
-        (path / CHUNKS_DIR).mkdir(parents=True)
-        return cls(sim, path, flush_interval_s=flush_interval_s, frame_interval_s=frame_interval_s, authors=authors)
+            staging = Path(tempfile.mkdtemp(prefix=f".{name}{STAGING_MARK}", dir=path.parent))
+            staging.chmod(0o755)
+        ((staging or path) / CHUNKS_DIR).mkdir(parents=True)
+        return cls(sim, path, flush_interval_s=flush_interval_s, frame_interval_s=frame_interval_s, authors=authors,
+                   staging=staging)
 
     @property
     def elapsed_s(self) -> float:
@@ -183,7 +196,7 @@ class SessionWriter:
         if changes:
             self._change_next += len(changes)
             self.meta["param_changes"] += [self._change(first + i, t, n, v) for i, (t, n, v) in enumerate(changes)]
-            write_yaml_atomic(self.path / META_FILE, self.meta)
+            write_yaml_atomic(self._dir / META_FILE, self.meta)
         arrays = self._frames.take_arrays()
         if self._pending:
             for key in self._pending[0]:
@@ -191,10 +204,22 @@ class SessionWriter:
         if not arrays:
             return
         arrays["row_start"] = np.array(self._rows_written)
-        write_npz_atomic(chunk_path(self.path, self._chunk_index), arrays)
+        write_npz_atomic(chunk_path(self._dir, self._chunk_index), arrays)
         self._chunk_index += 1
         self._rows_written += sum(len(p["t"]) for p in self._pending)
         self._pending = []
+        if self._rows_written and self._dir != self.path:
+            self._commit()
+
+    def _commit(self) -> None:
+        """Swap the staged recording in for the old session: the old one is moved aside, then removed (a kill
+        between the two renames leaves it aside, and the next start puts it back; see `leftovers`)."""
+        aside = Path(tempfile.mkdtemp(prefix=f".{self.path.name}{RETIRED_MARK}", dir=self.path.parent))
+        if self.path.exists():
+            os.rename(self.path, aside)  # onto the empty folder mkdtemp made
+        os.rename(self._dir, self.path)
+        self._dir = self.path
+        shutil.rmtree(aside, ignore_errors=True)
 
     def _change(self, index: int, t: float, name: str, value: Any) -> dict[str, Any]:
         """One live change as stored: sim time, name, value, and who asked for it when known (`by`)."""
@@ -210,7 +235,7 @@ class SessionWriter:
         if not self.closed:
             self._finish(complete, ended_by if self._take() else "reset")
             if self._rows_written == 0:
-                shutil.rmtree(self.path, ignore_errors=True)
+                shutil.rmtree(self._dir, ignore_errors=True)
                 self.discarded = True
         return self.path
 
@@ -225,7 +250,7 @@ class SessionWriter:
             t_end=None if self._last_row is None else float(self._last_row["t"][0]),
             metrics=plain(self.sim.metrics()) if complete and self._rows_written and ended_by != "reset" else None,
         )
-        write_yaml_atomic(self.path / META_FILE, self.meta)
+        write_yaml_atomic(self._dir / META_FILE, self.meta)
 
     def __enter__(self) -> SessionWriter:
         return self

@@ -43,7 +43,7 @@ def test_leftovers_are_found_and_only_they_are_removed(root: Path) -> None:
     assert sorted(leftovers(root)) == sorted(junk)
     note = clean_leftovers(root)
     assert note.startswith("cleaned up after an interrupted run: removed 3 unfinished file(s) and 1 unfinished "
-                           "calibration folder(s)")
+                           "folder(s)")
     assert not any(p.exists() for p in junk) and fresh.exists()
     assert (root / "run1" / "chunks" / "000000.npz").read_bytes() == b"kept"
     assert (root / "calibrations" / "lims_elbow" / "20261215T000000Z-fkin").is_dir()

@@ -124,12 +124,10 @@ def test_existing_name_needs_force(recorded, root: Path) -> None:
     recorded("run1", duration_s=0.1)
     with pytest.raises(SessionError, match=r"already exists.*--force"):
         SessionWriter.open(FakeSim(), "run1", root=root)
-    recorded_again = FakeSim(0.1)
-    writer = SessionWriter.open(recorded_again, "run1", root=root, force=True)
+    writer = SessionWriter.open(FakeSim(0.1), "run1", root=root, force=True)
     writer.close()
-    assert writer.discarded  # it recorded no row: not kept as an empty "complete" session
-    with pytest.raises(SessionError, match="no session named 'run1'"):
-        load_session("run1", root)
+    assert writer.discarded  # it recorded no row: not kept, and the old one stays (tests/sessions/test_overwrite.py)
+    assert load_session("run1", root).t[-1] > 0
 
 
 def test_force_never_removes_a_folder_that_is_not_a_session(root: Path) -> None:
