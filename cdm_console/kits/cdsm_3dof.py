@@ -46,7 +46,7 @@ class CdsmKit:
             try:
                 names = {p.name for p in declared(description, controller)}
             except ParamError as exc:
-                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values: {exc}") from None
+                raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values.{exc}") from None
             unknown = sorted(set(description.presets[controller]["values"]) - names)
             if unknown:
                 raise RobotFileError(f"{self.robot_file}: controllers.{controller}.values.{unknown[0]}: "

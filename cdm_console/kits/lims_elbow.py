@@ -70,6 +70,14 @@ class LimsKit:
                     if controller not in CONTROLLERS:
                         raise RobotFileError(f"{self.robot_file}: experiments.{name}.paper.{metric}.{controller}: "
                                              f"unknown controller; available: {', '.join(CONTROLLERS)}")
+        for name, (_, params) in CONTROLLERS.items():  # the robot file is the only home of a preset value
+            if name not in description.controller_presets:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}: missing; expected its preset "
+                                     "(source and values)")
+            missing = [p for p in params if p.name not in description.controller_presets[name]["values"]]
+            if missing:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}.values.{missing[0].name}: missing; "
+                                     f"expected a value in {missing[0].range_text()}")
         return description
 
     def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:

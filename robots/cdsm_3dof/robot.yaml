@@ -124,12 +124,13 @@ controllers:
     # tensions chatter by ~100 N, but the distribution never hits its bounds and no cable slackens.
     # Unlike Table 3's eps1 we keep it: the chatter-free layer of Theorem 1's preset (gain 162,
     # eps2 = 1.385) leaves Theorem 2 only K_D Lambda = 4 N·m/rad of stiffness and worse tracking (tested).
-    source: "Table 4 (high level: Theorem 2; low level as Table 3)"
+    # pi_proj_range (the Proj box of (21)) is not given in the paper: an assumption, pi_hat within pi (1 +- 1).
+    source: "Table 4 (high level: Theorem 2; low level as Table 3); pi_proj_range assumed, see above"
     values: {Lambda: 0.8, KD_1: 5, KD_2: 5, KD_3: 5, lambda_s: 0.5, beta0: 0.01, beta: 0.01, eps2: 0.04,
              varsigma0: 15,
              Kpi_1: 2.0e1, Kpi_2: 1.0e5, Kpi_3: 0.5e4, Kpi_4: 5.0e2, Kpi_5: 5.0e1, Kpi_6: 1.0e5, Kpi_7: 1.0e4,
              Kpi_8: 5.0e4, Kpi_9: 3.0e2, Kpi_10: 1.0e5, Kpi_11: 1.0e5, Kpi_12: 5.0e5, Kpi_13: 2.0e2,
-             pi_hat0_scale: 0.9, Lambda1: 1, K_s: 3, K_r: 2}
+             pi_hat0_scale: 0.9, pi_proj_range: 1.0, Lambda1: 1, K_s: 3, K_r: 2}
   pid:
     # Not tuned on the charging metric: independent-joint pole placement (control/cdsm/pid_tuning.py),
     # three poles at -5 rad/s (Table 3's Lambda) on each joint's effective inertia at q_d(0), the

@@ -76,8 +76,9 @@ def cases(robot: str) -> list[tuple[str, Any, tuple[str, ...], bool]]:
     """(case id, mutated tree, words of which the refusal must name one, whether it must be refused).
 
     Must be refused: an unknown key, NaN or inf anywhere, and anything but a negative number (which
-    a signed quantity accepts) as a quantity's value. Other mutations may be fine: a removed optional
-    key (a paper value, a preset value that falls back to its declared default), a negative offset.
+    a signed quantity accepts) as a quantity's value, and a removed controller preset value (the robot
+    file is its only home: no code default stands in). Other mutations may be fine: a removed optional
+    key (a paper value), a negative offset.
     """
     shipped = parse_yaml((ROBOTS_DIR / robot / "robot.yaml").read_text(encoding="utf-8"))
     rng = random.Random(f"{SEED}-{robot}")
@@ -91,7 +92,8 @@ def cases(robot: str) -> list[tuple[str, Any, tuple[str, ...], bool]]:
         if isinstance(path[-1], str):
             tree = copy.deepcopy(shipped)
             _delete(tree, path)
-            out.append((f"{where} removed", tree, named, False))
+            preset_value = len(path) == 4 and path[0] == "controllers" and path[2] == "values"
+            out.append((f"{where} removed", tree, named, preset_value))
         if isinstance(value, dict):
             tree = copy.deepcopy(shipped)
             _set(tree, (*path, "zz_unknown"), 1)

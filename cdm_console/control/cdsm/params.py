@@ -1,8 +1,8 @@
 """Declared parameters of a CDSM run: controller gains, tension bounds, the path and the plant.
 
 Defaults of the gains come from the presets in robot.yaml (Tables 3 and 4, and the pole-placement
-PID of pid_tuning.py); the declarations give the ranges, units and panel groups the console and
-the CLI use.
+PID of pid_tuning.py), their only home: a gain missing from its preset is refused. The declarations
+give the ranges, units and panel groups the console and the CLI use.
 """
 
 from __future__ import annotations
@@ -15,10 +15,13 @@ from cdm_console.params import Param, ParamError, Relation, file_param, require_
 CONTROLLERS = ("theorem1", "theorem2", "pid")
 
 
-def _gain(name: str, preset: dict[str, Any], fallback: float, low: float, high: float, group: str,
+def _gain(name: str, preset: dict[str, Any], low: float, high: float, group: str,
           description: str, unit: str = "-", *, live: bool = True) -> Param:
-    """A gain whose default is the preset's value (or `fallback` when the preset has none)."""
-    value = preset.get(name, fallback)
+    """A gain whose default is the preset's value: the robot file is its only home, so a missing one is refused."""
+    if name not in preset:
+        raise ParamError(f"{name}: missing; expected a number in [{low:g}, {high:g}] (a gain's only "
+                         "home is its preset)")
+    value = preset[name]
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ParamError(f"{name}: expected a number in [{low:g}, {high:g}], got {value!r}")
     default = float(value)
@@ -30,9 +33,9 @@ def _pid_params(preset: dict[str, Any]) -> list[Param]:
     out = []
     for j in (1, 2, 3):
         out += [
-            _gain(f"Kp_{j}", preset, 100, 0, 5000, "PID", f"proportional gain of joint {j}", "N·m/rad"),
-            _gain(f"Ki_{j}", preset, 0, 0, 5000, "PID", f"integral gain of joint {j}, N·m/(rad·s)"),
-            _gain(f"Kd_{j}", preset, 10, 0, 500, "PID", f"derivative gain of joint {j}", "N·m·s/rad"),
+            _gain(f"Kp_{j}", preset, 0, 5000, "PID", f"proportional gain of joint {j}", "N·m/rad"),
+            _gain(f"Ki_{j}", preset, 0, 5000, "PID", f"integral gain of joint {j}, N·m/(rad·s)"),
+            _gain(f"Kd_{j}", preset, 0, 500, "PID", f"derivative gain of joint {j}", "N·m·s/rad"),
         ]
     out.append(Param("pid_start", "empty", "", description="the integral at t = 0: 'empty' (a PID started with "
                      "the run; the arm sags until it holds g) or 'holding' (preloaded with the nominal g(q(0)), "
@@ -45,29 +48,29 @@ def high_level_params(controller: str, preset: dict[str, Any]) -> list[Param]:
     """Gains of the high-level law of `controller`, defaults from its preset."""
     if controller == "pid":
         return _pid_params(preset)
-    out = [_gain("Lambda", preset, 1, 0.01, 50, "high level", "Lambda = value * I3, sliding-surface slope (16), 1/s")]
-    out += [_gain(f"KD_{j}", preset, 5, 0, 200, "high level", f"K_D of joint {j} (15), N·m·s/rad") for j in (1, 2, 3)]
-    out += [_gain(f"Kpi_{i}", preset, 1e5, 1e-3, 1e9, "adaptation", f"K_pi entry {i}: inverse rate of pi_{i} (19, 21)")
+    out = [_gain("Lambda", preset, 0.01, 50, "high level", "Lambda = value * I3, sliding-surface slope (16), 1/s")]
+    out += [_gain(f"KD_{j}", preset, 0, 200, "high level", f"K_D of joint {j} (15), N·m·s/rad") for j in (1, 2, 3)]
+    out += [_gain(f"Kpi_{i}", preset, 1e-3, 1e9, "adaptation", f"K_pi entry {i}: inverse rate of pi_{i} (19, 21)")
             for i in range(1, 14)]
-    out.append(_gain("pi_hat0_scale", preset, 0.9, 0.0, 2.0, "adaptation", "pi_hat(0) = scale * pi (Sec. 6.2.2)",
+    out.append(_gain("pi_hat0_scale", preset, 0.0, 2.0, "adaptation", "pi_hat(0) = scale * pi (Sec. 6.2.2)",
                      live=False))
     if controller == "theorem1":
         return [
             *out,
-            _gain("rho", preset, 130, 0, 1000, "robust", "rho, magnitude of the robust term (18)", "N·m"),
-            _gain("eps1", preset, 0.04, 1e-4, 10, "robust", "epsilon_1, boundary layer of |sigma| (52)", "rad/s"),
+            _gain("rho", preset, 0, 1000, "robust", "rho, magnitude of the robust term (18)", "N·m"),
+            _gain("eps1", preset, 1e-4, 10, "robust", "epsilon_1, boundary layer of |sigma| (52)", "rad/s"),
         ]
     return [
         *out,
-        _gain("lambda_s", preset, 0.5, 1e-3, 100, "robust",
+        _gain("lambda_s", preset, 1e-3, 100, "robust",
               "lambda, inverse adaptation rate of the bound (22), rad/(N·m)"),
-        _gain("beta0", preset, 0.01, 0, 10, "robust", "beta_0, leakage of pi_hat (21): beta0/K_pi,i in 1/s"),
-        _gain("beta", preset, 0.01, 0, 10, "robust", "beta, leakage of the bound estimate (22), rad/(N·m·s)"),
-        _gain("eps2", preset, 0.04, 1e-5, 10, "robust",
+        _gain("beta0", preset, 0, 10, "robust", "beta_0, leakage of pi_hat (21): beta0/K_pi,i in 1/s"),
+        _gain("beta", preset, 0, 10, "robust", "beta, leakage of the bound estimate (22), rad/(N·m·s)"),
+        _gain("eps2", preset, 1e-5, 10, "robust",
               "epsilon_2 of the robust term (20), N·m·rad/s: layer |sigma| < eps2/vs"),
-        _gain("varsigma0", preset, 15, 0, 500, "robust", "initial estimate of the uncertainty bound", "N·m",
+        _gain("varsigma0", preset, 0, 500, "robust", "initial estimate of the uncertainty bound", "N·m",
               live=False),
-        _gain("pi_proj_range", preset, 1.0, 0.05, 10, "adaptation", "Proj box of (21): pi_hat in pi (1 +- range)",
+        _gain("pi_proj_range", preset, 0.05, 10, "adaptation", "Proj box of (21): pi_hat in pi (1 +- range)",
               live=False),
     ]
 
@@ -75,9 +78,9 @@ def high_level_params(controller: str, preset: dict[str, Any]) -> list[Param]:
 def low_level_params(preset: dict[str, Any]) -> list[Param]:
     """Gains of the tension loop (eqs. 54, 59), shared by every controller."""
     return [
-        _gain("Lambda1", preset, 1, 0.01, 100, "low level", "Lambda_1 = value * I6 (54), 1/s"),
-        _gain("K_s", preset, 3, 0, 1000, "low level", "K_s = value * I6 (59); K_s + 1 in 1/s"),
-        _gain("K_r", preset, 2, 0, 1000, "low level", "K_r = value * I6 (59), N/s^2"),
+        _gain("Lambda1", preset, 0.01, 100, "low level", "Lambda_1 = value * I6 (54), 1/s"),
+        _gain("K_s", preset, 0, 1000, "low level", "K_s = value * I6 (59); K_s + 1 in 1/s"),
+        _gain("K_r", preset, 0, 1000, "low level", "K_r = value * I6 (59), N/s^2"),
     ]
 
 
