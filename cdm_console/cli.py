@@ -86,6 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _add_serve_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
+    parser.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
     parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
     parser.add_argument("--port", type=int, default=8080)
     parser.add_argument("--experiment", default=None)
@@ -106,11 +107,12 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from cdm_console.console.access import AccessControl
     from cdm_console.console.app import serve
 
+    kit = _kit(args)  # a broken --robot-file is refused here, before a server starts
     access = AccessControl(args.host, token=args.token, observer_token=args.observer_token,
                            require_token=args.require_token, allowed_origins=args.allow_origin,
                            single_operator=args.single_operator)
     serve(args.robot, host=args.host, port=args.port, experiment=args.experiment, controller=args.controller,
-          access=access)
+          access=access, kit_loader=lambda name: kit if name == kit.name else get_kit(name))
     return 0
 
 

@@ -1,15 +1,22 @@
 """The robot-file schemas are introspectable: every field of every section is listed with its type,
-unit(s), range and description, which is what a robot-file reference is generated from."""
+unit(s), range and description, which is what a robot-file reference is generated from; and every
+robot's console takes `--robot-file`."""
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
+from typing import Any
+
 import pytest
 
+from cdm_console.cli import main
+from cdm_console.console import app
 from cdm_console.model.cdsm.description import SCHEMA as CDSM
 from cdm_console.model.lims.description import SCHEMA as LIMS
 from cdm_console.model.robot_file import parse_yaml, schema_fields
 from cdm_console.model.zylon.description import SCHEMA as ZYLON
-from cdm_console.registry import ROBOTS_DIR
+from cdm_console.registry import KITS, ROBOTS_DIR, get_kit
 
 
 def _leaf_paths(node: object, prefix: str = "") -> set[str]:
@@ -46,3 +53,25 @@ def test_every_field_of_the_shipped_file_is_listed(robot: str, schema: type) -> 
         if entry["type"].startswith("quantity"):
             assert entry["units"] and entry["range"].startswith((">", ">=")) and "<=" in entry["range"]
     assert "claims[].check" in fields
+
+
+@pytest.mark.parametrize("robot", sorted(KITS))
+def test_serve_takes_a_robot_file_and_refuses_a_broken_one_before_starting(
+        robot: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """`serve --robot-file`: the console's kit of that robot reads the file (the others stay shipped); a broken
+    file is one line and exit 2, with no server started."""
+    started: list[Any] = []
+    monkeypatch.setattr(app, "serve", lambda *args, **kwargs: started.append(kwargs["kit_loader"]))
+    folder = Path(shutil.copytree(ROBOTS_DIR / robot, tmp_path / robot))
+    path = folder / "robot.yaml"
+    assert main(["serve", "--robot", robot, "--robot-file", str(path), "--port", "0"]) == 0
+    loader = started.pop()
+    assert loader(robot).robot_file == path
+    other = next(name for name in sorted(KITS) if name != robot)
+    assert loader(other) is get_kit(other)
+    broken = folder / "broken.yaml"
+    broken.write_text(path.read_text(encoding="utf-8") + "\nzz_unknown: 1\n", encoding="utf-8")
+    assert main(["serve", "--robot", robot, "--robot-file", str(broken), "--port", "0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(broken) in err[0] and "zz_unknown" in err[0], err
+    assert not started

@@ -310,11 +310,13 @@ def serve(
     experiment: str | None = None,
     controller: str | None = None,
     access: AccessControl | None = None,
+    kit_loader: Callable[[str], RobotKit] = get_kit,
 ) -> None:
-    """Run the console until interrupted (Ctrl-C); prints the URL (with the tokens' links when they are needed)."""
+    """Run the console until interrupted (Ctrl-C); prints the URL (with the tokens' links when they are needed).
+    `kit_loader` gives the kit of each robot (`serve --robot-file` hands one reading that file)."""
     access = access or AccessControl(host)
     app = ConsoleApp(robot, host=host, port=port, experiment=experiment, controller=controller,
-                     access=access).start()
+                     kit_loader=kit_loader, access=access).start()
     print(f"cdm-console: serving {robot} at {app.url} (Ctrl-C to stop)", flush=True)
     if access.required:
         shown = socket.gethostname() if host in ("0.0.0.0", "::") else None

@@ -28,6 +28,11 @@ class CdsmKit:
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOT_DIR / "robot.yaml"
 
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF its robot file names (beside that file), which the console draws."""
+        return self.description.urdf_path
+
     def with_robot_file(self, robot_file: Path) -> CdsmKit:
         """The same kit reading another robot file (validated now)."""
         kit = CdsmKit(Path(robot_file))

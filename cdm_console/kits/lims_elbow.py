@@ -45,6 +45,11 @@ class LimsKit:
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOTS_DIR / "lims_elbow" / "robot.yaml"
 
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF its robot file names (beside that file), which the console draws."""
+        return self.description.urdf_path
+
     def with_robot_file(self, robot_file: Path) -> LimsKit:
         """The same kit reading another robot file (validated on first use)."""
         kit = LimsKit(robot_file)
