@@ -21,15 +21,44 @@ from typing import Any
 
 import numpy as np
 import yaml
+from pydantic import Field
 
 from cdm_console.calibration.fkin_fit import CalibrationError
 from cdm_console.calibration.table import CalibratedKinematics
 from cdm_console.model.lims.cables import FkinModel
+from cdm_console.model.robot_file import Section, load_yaml, validate
 from cdm_console.sessions.store import is_safe_name, sessions_root
 
 SUMMARY_FILE = "calibration.yaml"
 DATA_FILE = "data.npz"
 ACTIVE_FILE = "active.yaml"
+
+
+class Record(Section):
+    """What calibration.yaml holds (read back with the strict YAML rules, then these types; unknown keys refused):
+    what `save` adds, then the summary of the procedure that wrote it (`fkin` or `zero-offset`)."""
+
+    id: str
+    robot: str
+    created_utc: str
+    procedure: str
+    parent: str | None
+    offset_rad: float
+    offset_mm: float
+    known_load_kg: float | None = None
+    procedure_params: dict[str, Any] = Field(default_factory=dict)
+    rig_overrides: dict[str, Any] = Field(default_factory=dict)
+    dq_tau_range_nm_per_rad: list[float] | None = None
+    rounds: list[Any] | None = None
+    converged: bool | None = None
+    simulation_truth: dict[str, Any] = Field(default_factory=dict)
+
+
+class ActiveState(Section):
+    """active.yaml: the active id and every id activated, in order."""
+
+    active: str | None
+    history: list[str]
 
 
 def robot_dir(robot: str, root: str | Path | None = None) -> Path:
@@ -102,7 +131,11 @@ def load(robot: str, calibration_id: str, *, root: str | Path | None = None) -> 
     if not (path / SUMMARY_FILE).is_file():
         known = ", ".join(c.id for c in list_calibrations(robot, root=root)) or "none"
         raise CalibrationError(f"no calibration {calibration_id!r} for {robot}; saved: {known}")
-    summary = yaml.safe_load((path / SUMMARY_FILE).read_text(encoding="utf-8"))
+    file = path / SUMMARY_FILE
+    summary = validate(load_yaml(file, CalibrationError), Record, file, CalibrationError)
+    if (summary["id"], summary["robot"]) != (calibration_id, robot):
+        raise CalibrationError(f"{file}: id, robot: expected {calibration_id!r}, {robot!r} (its folder), got "
+                               f"{summary['id']!r}, {summary['robot']!r}")
     return Calibration(calibration_id, robot, path, summary)
 
 
@@ -120,7 +153,7 @@ def _read_active(robot: str, root: str | Path | None) -> dict[str, Any]:
     path = robot_dir(robot, root) / ACTIVE_FILE
     if not path.is_file():
         return {"active": None, "history": []}
-    return yaml.safe_load(path.read_text(encoding="utf-8")) or {"active": None, "history": []}
+    return validate(load_yaml(path, CalibrationError), ActiveState, path, CalibrationError)
 
 
 def _write_active(robot: str, state: dict[str, Any], root: str | Path | None) -> None:

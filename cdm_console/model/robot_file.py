@@ -295,47 +295,50 @@ def parse_yaml(text: str) -> Any:
     return yaml.load(text, Loader=_Loader)  # _Loader is a SafeLoader
 
 
-def load_yaml(path: Path) -> dict[str, Any]:
-    """Read and parse a robot file; every failure is a one-line `RobotFileError` naming the file."""
+def load_yaml(path: Path, error: type[ValueError] = RobotFileError) -> dict[str, Any]:
+    """Read and parse a robot file (or another of the project's YAML inputs: uncertainty, study spec,
+    calibration record) with the robot-file rules; every failure is a one-line `error` naming the file."""
     if path.is_dir():
-        raise RobotFileError(f"{path}: is a folder; expected a robot.yaml file")
+        raise error(f"{path}: is a folder; expected a YAML file")
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
-        raise RobotFileError(f"{path}: file not found") from None
+        raise error(f"{path}: file not found") from None
     except OSError as exc:
-        raise RobotFileError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        raise error(f"{path}: cannot be read ({exc.strerror or exc})") from None
     if len(raw) > MAX_FILE_BYTES:
-        raise RobotFileError(f"{path}: {len(raw)} bytes; a robot file is at most {MAX_FILE_BYTES} bytes")
+        raise error(f"{path}: {len(raw)} bytes; a file of this kind is at most {MAX_FILE_BYTES} bytes")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise RobotFileError(f"{path}: not UTF-8 text (byte {exc.start}: {raw[exc.start:exc.start + 1]!r})") from None
+        raise error(f"{path}: not UTF-8 text (byte {exc.start}: {raw[exc.start:exc.start + 1]!r})") from None
     try:
         data = parse_yaml(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
-        raise RobotFileError(f"{path}: not valid YAML: {where}{exc.problem or exc.context}") from None
+        raise error(f"{path}: not valid YAML: {where}{exc.problem or exc.context}") from None
     except (yaml.YAMLError, RecursionError, ValueError) as exc:
-        raise RobotFileError(f"{path}: not valid YAML: {' '.join(str(exc).split())[:200]}") from None
+        raise error(f"{path}: not valid YAML: {' '.join(str(exc).split())[:200]}") from None
     if not isinstance(data, dict):
-        raise RobotFileError(f"{path}: expected a mapping at the top level, got {type(data).__name__}")
+        raise error(f"{path}: expected a mapping at the top level, got {type(data).__name__}")
     return data
 
 
 # ---------------------------------------------------------------------------------- validation
 
 
-def validate(data: Mapping[str, Any], model: type[Section], path: Path) -> dict[str, Any]:
-    """Check `data` against `model`; return plain data with quantities converted to SI floats."""
+def validate(data: Mapping[str, Any], model: type[Section], path: Path | str,
+             error: type[ValueError] = RobotFileError) -> dict[str, Any]:
+    """Check `data` against `model`; return plain data with quantities converted to SI floats. `path` names
+    the file (or 'command line') in the one-line `error`."""
     try:
         return model.model_validate(data).model_dump()
     except ValidationError as exc:
         errors = sorted(exc.errors(), key=lambda e: e["type"] != "extra_forbidden")  # a misspelt key first
-        raise RobotFileError(f"{path}: {_format(errors[0], model)}") from None
+        raise error(f"{path}: {_format(errors[0], model)}") from None
     except RecursionError:
-        raise RobotFileError(f"{path}: nested too deeply") from None
+        raise error(f"{path}: nested too deeply") from None
 
 
 def _format(error: Mapping[str, Any], model: type[Section]) -> str:

@@ -13,6 +13,7 @@ from typing import Any
 
 import yaml
 
+from cdm_console.model.robot_file import load_yaml
 from cdm_console.params import parse_assignments
 from cdm_console.registry import robot_choices
 from cdm_console.studies import store
@@ -115,10 +116,7 @@ def cmd_new(args: argparse.Namespace) -> int:
 
 def cmd_file(args: argparse.Namespace) -> int:
     """Run the study a YAML file declares."""
-    try:
-        data = yaml.safe_load(args.file.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise StudyError(f"{args.file}: cannot read a YAML study ({str(exc).splitlines()[0]})") from None
+    data = load_yaml(args.file, StudyError)  # the robot-file rules: YAML 1.2 numbers, duplicate keys refused
     return _run(validated(spec_from_dict(data, str(args.file))), args)
 
 

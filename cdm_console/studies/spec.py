@@ -11,10 +11,12 @@ import math
 import operator
 import re
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
+from pydantic import Field
 
+from cdm_console.model.robot_file import ParamValue, Section, validate
 from cdm_console.params import ParamError, ParamSet
 from cdm_console.registry import get_kit
 from cdm_console.sessions.store import validate_name
@@ -244,32 +246,46 @@ def parse_gain(text: str) -> tuple[str, tuple[float, float]]:
         raise StudyError(f"--gain {text!r}: expected NAME=LOW:HIGH") from None
 
 
+class TuningFile(Section):
+    """The `tuning` mapping of a spec file."""
+
+    gains: dict[str, Annotated[list[float], Field(min_length=2, max_length=2)]] = Field(
+        description="gain -> [LOW, HIGH]")
+    budget: int
+    batch: int = 8
+
+
+class SpecFile(Section):
+    """A study spec as plain data (a YAML file, spec.yaml or the flags): types checked, unknown keys refused."""
+
+    name: str
+    kind: str
+    robot: str
+    experiment: str | None = None
+    controller: str | None = None
+    calibration: str = "none"
+    base: dict[str, ParamValue] | None = None
+    axes: dict[str, list[ParamValue] | str] | None = None
+    draws: int = 0
+    seed: int = 0
+    tuning: TuningFile | None = None
+    constraints: list[str] | None = None
+    objective: str | None = None
+
+
 def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
     """A spec from YAML data (not yet validated against the kit)."""
     if not isinstance(data, dict):
         raise StudyError(f"{where}: expected a mapping of study fields")
-    known = {"name", "kind", "robot", "experiment", "controller", "calibration", "base", "axes", "draws", "seed",
-             "tuning", "constraints", "objective"}
-    unknown = sorted(set(data) - known)
-    if unknown:
-        raise StudyError(f"{where}: unknown field {unknown[0]!r}; allowed: {', '.join(sorted(known))}")
-    for required in ("name", "kind", "robot"):
-        if required not in data:
-            raise StudyError(f"{where}: missing field {required!r}")
+    data = validate(data, SpecFile, where, StudyError)
     try:
         kit = get_kit(str(data["robot"]))
     except ValueError as exc:
         raise StudyError(f"{where}: robot: {exc}") from None
     axes = tuple(Axis(str(k), tuple(axis_values(v if isinstance(v, list) else str(v), f"{where}: axes.{k}")))
                  for k, v in (data.get("axes") or {}).items())
-    tuning = data.get("tuning")
-    if tuning is not None:
-        try:
-            tuning = Tuning(gains={str(k): (float(v[0]), float(v[1])) for k, v in tuning["gains"].items()},
-                            budget=int(tuning["budget"]), batch=int(tuning.get("batch", 8)))
-        except (KeyError, TypeError, ValueError, IndexError, AttributeError):
-            raise StudyError(f"{where}: tuning: expected gains {{NAME: [LOW, HIGH]}}, budget "
-                             "and optionally batch") from None
+    tuning = data["tuning"] and Tuning(gains={k: (v[0], v[1]) for k, v in data["tuning"]["gains"].items()},
+                                       budget=data["tuning"]["budget"], batch=data["tuning"]["batch"])
     return StudySpec(
         name=str(data["name"]), kind=str(data["kind"]), robot=kit.name,
         experiment=str(data.get("experiment") or kit.default_experiment),

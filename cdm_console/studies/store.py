@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 import yaml
 
+from cdm_console.model.robot_file import load_yaml
 from cdm_console.sessions.store import sessions_root
 from cdm_console.studies.spec import StudyError, StudySpec, check_name, spec_from_dict
 
@@ -60,7 +61,7 @@ def save_spec(spec: StudySpec, root: str | Path | None = None) -> Path:
 def load_spec(name: str, root: str | Path | None = None) -> StudySpec:
     """The stored spec of study `name`."""
     path = existing_study_dir(name, root) / SPEC_FILE
-    return spec_from_dict(yaml.safe_load(path.read_text()), str(path))
+    return spec_from_dict(load_yaml(path, StudyError), str(path))
 
 
 def flatten(run: int, row: dict[str, Any]) -> dict[str, Any]:

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
-import yaml
+from pydantic import Field, model_validator
 
+from cdm_console.model.robot_file import ParamValue, Section, load_yaml, relation, validate
 from cdm_console.registry import ROBOTS_DIR
 from cdm_console.studies.spec import StudyError
 
@@ -23,6 +24,40 @@ FILE_NAME = "uncertainty.yaml"
 #: (uniform: default x (1 +- fraction); normal: std = fraction x default), so no robot number is re-typed.
 DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"), "uniform_about_default": ("fraction",),
                  "normal_about_default": ("fraction",), "seed": ()}
+
+
+class Draw(Section):
+    """One drawn parameter of the file: its distribution, that distribution's numbers and their source."""
+
+    distribution: Literal["uniform", "normal", "uniform_about_default", "normal_about_default", "seed"]
+    source: str = Field(min_length=1, description="where the spread comes from")
+    low: float | None = None
+    high: float | None = None
+    mean: float | None = None
+    std: float | None = None
+    fraction: float | None = None
+
+    @model_validator(mode="after")
+    def _its_numbers(self) -> Draw:
+        keys = DISTRIBUTIONS[self.distribution]
+        given = [k for k in ("low", "high", "mean", "std", "fraction") if getattr(self, k) is not None]
+        if sorted(given) != sorted(keys):
+            raise relation(next(iter(set(given) ^ set(keys))),
+                           f"{self.distribution} expects the numbers {', '.join(keys) or '(none)'}, got "
+                           f"{', '.join(given) or 'none'}")
+        if (self.std or 0) < 0 or (self.fraction or 0) < 0:
+            raise relation("std" if self.std is not None else "fraction", "expected >= 0")
+        if self.low is not None and self.high is not None and not self.low <= self.high:
+            raise relation("high", f"expected >= low ({self.low:g})")
+        return self
+
+
+class UncertaintyFile(Section):
+    """`robots/<robot>/uncertainty.yaml`: the values every draw sets and the distribution of each drawn one."""
+
+    source: str = Field(min_length=1, description="where the uncertainty comes from")
+    set: dict[str, ParamValue] = Field(default_factory=dict, description="values every draw uses")
+    draw: dict[str, Draw] = Field(description="parameter -> its distribution")
 
 
 @dataclass(frozen=True)
@@ -74,18 +109,7 @@ def load_uncertainty(kit: Any) -> Uncertainty:
     path = uncertainty_path(kit)
     if not path.is_file():
         raise StudyError(f"{path}: {kit.name} declares no uncertainty, so it has no Monte-Carlo draws")
-    data = yaml.safe_load(path.read_text()) or {}
-    if not isinstance(data, dict) or set(data) - {"source", "set", "draw"} or not isinstance(data.get("draw"), dict):
-        raise StudyError(f"{path}: expected the fields source, set and draw (a mapping of parameter -> distribution)")
-    drawn = []
-    for name, entry in data["draw"].items():
-        where = f"{path}: draw.{name}"
-        if not isinstance(entry, dict) or entry.get("distribution") not in DISTRIBUTIONS or "source" not in entry:
-            raise StudyError(f"{where}: expected distribution (one of {', '.join(DISTRIBUTIONS)}) and source")
-        keys = DISTRIBUTIONS[entry["distribution"]]
-        extra = sorted(set(entry) - {"distribution", "source", *keys})
-        if extra or any(not isinstance(entry.get(k), (int, float)) for k in keys):
-            raise StudyError(f"{where}: {entry['distribution']} expects numbers {', '.join(keys) or '(none)'}")
-        drawn.append(Uncertain(str(name), entry["distribution"], tuple(float(entry[k]) for k in keys),
-                               str(entry["source"])))
-    return Uncertainty(path, str(data.get("source", "")), dict(data.get("set") or {}), tuple(drawn))
+    data = validate(load_yaml(path, StudyError), UncertaintyFile, path, StudyError)
+    drawn = [Uncertain(str(name), entry["distribution"], tuple(float(entry[k]) for k in DISTRIBUTIONS[
+        entry["distribution"]]), entry["source"]) for name, entry in data["draw"].items()]
+    return Uncertainty(path, data["source"], data["set"], tuple(drawn))

@@ -50,4 +50,4 @@ def test_yaml_spec_with_unknown_field(tmp_path: Path, root: Path, capsys: pytest
     spec = tmp_path / "s.yaml"
     spec.write_text("name: s\nkind: grid\nrobot: lims_elbow\naxis: {tau_m: '2:8:3'}\n")
     assert main(["study", "run", str(spec)]) == 2
-    assert f"{spec}: unknown field 'axis'" in capsys.readouterr().err
+    assert f"{spec}: unknown key 'axis'" in capsys.readouterr().err
