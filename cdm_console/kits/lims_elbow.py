@@ -45,6 +45,11 @@ class LimsKit:
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOTS_DIR / "lims_elbow" / "robot.yaml"
 
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF its robot file names (beside that file), which the console draws."""
+        return self.description.urdf_path
+
     def with_robot_file(self, robot_file: Path) -> LimsKit:
         """The same kit reading another robot file (validated on first use)."""
         kit = LimsKit(robot_file)
@@ -70,6 +75,14 @@ class LimsKit:
                     if controller not in CONTROLLERS:
                         raise RobotFileError(f"{self.robot_file}: experiments.{name}.paper.{metric}.{controller}: "
                                              f"unknown controller; available: {', '.join(CONTROLLERS)}")
+        for name, (_, params) in CONTROLLERS.items():  # the robot file is the only home of a preset value
+            if name not in description.controller_presets:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}: missing; expected its preset "
+                                     "(source and values)")
+            missing = [p for p in params if p.name not in description.controller_presets[name]["values"]]
+            if missing:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}.values.{missing[0].name}: missing; "
+                                     f"expected a value in {missing[0].range_text()}")
         return description
 
     def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:
