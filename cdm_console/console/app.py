@@ -18,7 +18,7 @@ from collections.abc import Callable, Mapping
 import viser
 
 from cdm_console.console.access import OBSERVER, OPERATOR, AccessControl, url_host
-from cdm_console.console.calibrate_tab import CalibrateTab
+from cdm_console.console.calibrate_tab import RIG_ROBOT, CalibrateTab
 from cdm_console.console.framing import frame_camera
 from cdm_console.console.guard import guarded
 from cdm_console.console.labels import label_of
@@ -28,6 +28,7 @@ from cdm_console.console.panels.presets import PresetsPanel
 from cdm_console.console.panels.run import RunPanel
 from cdm_console.console.panels.status import StatusPanel, ViewStats
 from cdm_console.console.panels.tune import TunePanel
+from cdm_console.console.rig_view import BACK, SHOWING, RigView
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene, urdf_path
 from cdm_console.console.sessions_tab import NONE, SessionsTab
@@ -101,6 +102,7 @@ class ConsoleApp:
         self._last_status = 0.0
         self.sessions: SessionsTab | None = None
         self.calibrate: CalibrateTab | None = None
+        self.rig_view: RigView | None = None
         self.studies: StudiesTab | None = None
 
     # ----------------------------------------------------------------- lifecycle
@@ -172,6 +174,7 @@ class ConsoleApp:
         self.sessions = SessionsTab(gui, sessions_tab, self.runtime, self.refuse, self.report)
         self.sharing.detail(self.sessions.actions, lambda _: f"session {self.sessions.choice.value}")
         self.calibrate = CalibrateTab(gui, calibrate_tab, self.runtime, self.refuse, self.report)
+        self.rig_view = RigView(self.calibrate.rig)
         self.studies = StudiesTab(gui, studies_tab, self.runtime, self.refuse, self.report, sharing=self.sharing)
         self.sharing.detail(self.studies.stored_actions, lambda _: f"study {self.studies.stored.value}")
         with status_tab:
@@ -245,6 +248,7 @@ class ConsoleApp:
         self.tune.flush()
         self.run_panel.settings.flush()
         self.charts.settings.flush()
+        rig_shown = self._follow_rig()  # before the run's lock: the calibration's own lock never nests inside it
         runtime = self.runtime
         with runtime.lock:
             layout = runtime.layout
@@ -254,12 +258,12 @@ class ConsoleApp:
         with runtime.lock:
             if runtime.layout != self._layout:
                 return  # another run was built meanwhile: rebuild for it next frame
-            if runtime.epoch != self._epoch:
+            if runtime.epoch != self._epoch and not rig_shown:
                 assert runtime.sim is not None
                 self.charts.rebuild(runtime.sim.plot_specs(), runtime.history, runtime.sim.param_changes())
                 self._epoch = runtime.epoch
             state = (runtime.version, runtime.drag_target)
-            dirty = state[0] != self._drawn[0] or state[1] is not self._drawn[1]
+            dirty = (state[0] != self._drawn[0] or state[1] is not self._drawn[1]) and not rig_shown
             frame = runtime.frame
             data = self.charts.collect(runtime.history, runtime.sim.param_changes()) if dirty and runtime.sim else None
         replaying = self.sessions is not None and self.sessions.frame(self.scene, self.header)
@@ -284,6 +288,29 @@ class ConsoleApp:
                     log = runtime.sim.param_changes() if runtime.sim is not None else []
                     changed = runtime.changed_params() if runtime.sim is not None else {}
                 self.report(stopped_notice(status.fault, log[-1] if log else None, changed))
+
+
+    def _follow_rig(self) -> bool:
+        """While a calibration moves its rig (and the LIMS elbow is shown), draw the rig: True while it is shown."""
+        rig = self.rig_view
+        if rig is None:
+            return False
+        change = rig.update(allowed=self._scene_robot == RIG_ROBOT)
+        if change == "gone":
+            self._epoch, self._drawn = -1, (-1, None)  # the live run's charts and frame again
+            self.report(BACK)
+            return False
+        if rig.frame is None:
+            return False
+        if change == "new":
+            self.charts.rebuild(rig.specs, rig.history)
+            self.report(SHOWING)
+        if self.scene is not None and (self.sessions is None or self.sessions.replay is None):
+            self.scene.draw(rig.frame, None)
+            self.scene_rate.tick()
+        self.charts.send(self.charts.collect(rig.history))
+        self.plot_rate.tick()
+        return True
 
 
 def stopped_notice(fault: str, last_change: tuple[float, str, object] | None, changed: Mapping[str, object]) -> str:

@@ -35,12 +35,15 @@ from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.params import ParamError
+from cdm_console.sim.simulation import PlotSpec, Snapshot
 
 Refuse = Callable[[str, viser.ClientHandle | None], None]
 Report = Callable[[str], None]
 PROCEDURES = ("f_kin calibration", "Zero offset")
 RIG_GROUPS = ("plant truth", "non-idealities", "cable loop", "integration")
 NONE = "(none)"
+RIG_ROBOT = KIT.name
+"""The robot the wizard calibrates: its rig is drawn in that robot's 3D view."""
 CONTROL_DT_S = 1e-3
 """The LIMS elbow's joint-loop period: one procedure tick."""
 
@@ -128,6 +131,18 @@ class CalibrateTab:
         for handle in (self.active_md, self.live_choice, self._wizard, self._saved_folder):
             handle.visible = lims
         self.elsewhere_md.visible = not lims
+
+    def rig(self) -> tuple[int, Snapshot, tuple[PlotSpec, ...]] | None:
+        """The rig the current step drives, while a procedure moves it: (its id, its frame, its plots).
+
+        None when no procedure is active or its step moves nothing (an operator step, a fit).
+        """
+        with self._lock:
+            p = self.procedure
+            sim = getattr(getattr(p.current, "motion", None), "sim", None) if p is not None else None
+            if p is None or p.state != ACTIVE or sim is None or not sim.recorder.length:
+                return None
+            return id(sim), sim.snapshot(), sim.plot_specs()
 
     def stop(self) -> None:
         """Stop the worker thread."""

@@ -19,6 +19,8 @@ from cdm_console.console.labels import label_of
 MARK_RGB = "#495057"
 MARK_SCALE = "marks"
 NO_CHANGES = "parameter changes: none shown"
+MARKS_LABEL = "parameter changes"
+"""The live charts' legend entry for the marks (fixed: the newest change is named above the charts)."""
 
 Change = tuple[float, str, Any]
 """(sim time, parameter, new value), as a run's or a session's `param_changes` lists them."""

@@ -13,7 +13,15 @@ import viser
 import viser.uplot as uplot
 
 from cdm_console.console.axis_view import AxisView, view_for
-from cdm_console.console.change_marks import MARK_SCALE, NO_CHANGES, Change, mark_scale, mark_series, with_marks
+from cdm_console.console.change_marks import (
+    MARK_SCALE,
+    MARKS_LABEL,
+    NO_CHANGES,
+    Change,
+    mark_scale,
+    mark_series,
+    with_marks,
+)
 from cdm_console.console.history import SignalHistory
 from cdm_console.sim.simulation import PlotSpec
 
@@ -24,7 +32,7 @@ PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8
 BOUND_RGB = "#7f3fbf"
 
 
-def series_for(spec: PlotSpec, marks: str = NO_CHANGES) -> tuple[uplot.Series, ...]:
+def series_for(spec: PlotSpec, marks: str = MARKS_LABEL) -> tuple[uplot.Series, ...]:
     """The x series (sim time), one styled series per signal, and the parameter-change marks."""
     labels = spec.labels if len(spec.labels) == len(spec.signals) else spec.signals
     result: list[uplot.Series] = [uplot.Series(label="t [s]")]
@@ -48,35 +56,51 @@ def shown_columns(columns: tuple[np.ndarray, ...], view: AxisView) -> tuple[np.n
 
 
 class PlotPanel:
-    """The live charts of one run, placed in the GUI container active at creation."""
+    """The live charts of one run, in `container`.
 
-    def __init__(self, gui: viser.GuiApi, specs: tuple[PlotSpec, ...], history: SignalHistory, window_s: float,
-                 changes: Sequence[Change] = (), *, max_points: int = 500) -> None:
+    Settings never change in place (the marks' legend entry is fixed; the newest change is named in
+    `newest`, shown above the charts). A chart whose y axis must change (a new power of ten, offset
+    or flat range) is replaced by a new one at its place, never re-configured: the browser keeps a
+    chart's x window *relative* to the data it drew before, and a chart re-made in place from
+    new settings can come back showing a window far from its data (the time axis that once read
+    0–7000 s after a drag). A new chart starts from the data it is created with.
+    """
+
+    def __init__(self, gui: viser.GuiApi, container: viser.GuiTabHandle, specs: tuple[PlotSpec, ...],
+                 history: SignalHistory, window_s: float, changes: Sequence[Change] = (), *,
+                 max_points: int = 500) -> None:
         """Charts created with the history's current window in them (never an empty chart filled later)."""
+        self._gui = gui
+        self._container = container
         self.specs = specs
         self._max_points = max_points
         self.handles: list[viser.GuiUplotHandle] = []
-        self._marks: list[str] = []
+        self.newest = NO_CHANGES
+        """The newest parameter change inside the charts' window, in words (they share one window)."""
         self.views: list[AxisView] = []
         """How each chart shows its y values (power of ten, offset, flat range)."""
         for spec, (columns, marks) in zip(specs, self.collect(history, window_s, changes), strict=True):
             if not columns[0].size:
                 columns = tuple(np.zeros(1) for _ in range(len(spec.signals) + 2))
             view = view_for(np.concatenate(columns[1:-1]), AxisView())
-            self._marks.append(marks)
+            self.newest = marks
             self.views.append(view)
-            self.handles.append(
-                gui.add_uplot(
-                    shown_columns(columns, view),
-                    series_for(spec, marks),
-                    title=view.title(spec.title, spec.unit),
-                    scales=scales_for(view),
-                    # The y axis gets room for labels such as −0.002; tick marks off, as in viser's default.
-                    axes=(uplot.Axis(ticks=uplot.Axis_Ticks(show=False)),
-                          uplot.Axis(size=64, ticks=uplot.Axis_Ticks(show=False))),
-                    padding=(12, 24, 0, 0),  # room above the plot for the top tick's label
-                    height=170,
-                )
+            self.handles.append(self._add(spec, columns, view))
+
+    def _add(self, spec: PlotSpec, columns: tuple[np.ndarray, ...], view: AxisView,
+             order: float | None = None) -> viser.GuiUplotHandle:
+        with self._container:
+            return self._gui.add_uplot(
+                shown_columns(columns, view),
+                series_for(spec),
+                title=view.title(spec.title, spec.unit),
+                scales=scales_for(view),
+                # The y axis gets room for labels such as −0.002; tick marks off, as in viser's default.
+                axes=(uplot.Axis(ticks=uplot.Axis_Ticks(show=False)),
+                      uplot.Axis(size=64, ticks=uplot.Axis_Ticks(show=False))),
+                padding=(12, 24, 0, 0),  # room above the plot for the top tick's label
+                height=170,
+                order=order,
             )
 
     def collect(self, history: SignalHistory, window_s: float,
@@ -87,17 +111,16 @@ class PlotPanel:
     def send(self, data: list[ChartData]) -> None:
         """Push one frame of chart data (as returned by `collect`) to the browsers."""
         for k, ((columns, marks), handle) in enumerate(zip(data, self.handles, strict=True)):
-            if marks != self._marks[k]:  # a new change in the window: its legend entry names it
-                handle.series = series_for(self.specs[k], marks)
-                self._marks[k] = marks
             if not columns[0].size:
                 continue
+            self.newest = marks
             view = view_for(np.concatenate(columns[1:-1]), self.views[k])
-            if view != self.views[k]:  # the data left what the axis showed well: a new title and scale
-                handle.title = view.title(self.specs[k].title, self.specs[k].unit)
-                handle.scales = scales_for(view)
+            if view != self.views[k]:  # the data left what the y axis showed well: a new chart for it
+                self.handles[k] = self._add(self.specs[k], columns, view, order=handle.order)
+                handle.remove()
                 self.views[k] = view
-            handle.data = shown_columns(columns, view)
+            else:
+                handle.data = shown_columns(columns, view)
 
     def remove(self) -> None:
         """Remove every chart."""

@@ -85,6 +85,8 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     # τ_m: move the slider with the keyboard, then type a value; the run uses the new bound.
     open_tab(page, "Tune")
     thumb, box = slider(page, "τ_m — joint-torque bound [N·m]")
+    box.hover()  # hovering the control shows its range and code name (as the tab's intro says)
+    sees(page, "Code name tau_m (CLI: --set tau_m=…)")
     thumb.focus()
     for _ in range(5):
         thumb.press("ArrowRight")
@@ -121,6 +123,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     typed.fill("5")
     page.get_by_role("button", name="Set").click()
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0)
+    sees(page, "Marked: τ_m — joint-torque bound → 5 at")  # the live plots mark the change (dashed line)
 
     # Pause stops sim time; Start resumes it.
     open_tab(page, "Run")

@@ -83,6 +83,10 @@ def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: Cons
     try:
         console.run_panel.buttons.value = "Pause"  # as a tab's Pause sends it (a click can land on a moving layout)
         wait_for(lambda: runtime.status().paused)
-        wait_for(lambda: showing_the_same([page, fresh], console), timeout_s=60)
+        try:
+            wait_for(lambda: showing_the_same([page, fresh], console), timeout_s=60)
+        except AssertionError:  # say what each tab shows
+            raise AssertionError(f"server's last sample at {runtime.history.latest_t()}; the long-open tab "
+                                 f"{charts(page, console)}; the fresh tab {charts(fresh, console)}") from None
     finally:
         fresh.close()

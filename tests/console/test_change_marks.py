@@ -35,7 +35,7 @@ def test_the_live_charts_mark_a_gain_change(app: ConsoleApp) -> None:
 
     def marked() -> bool:
         handle = app.charts.plots.handles[0] if app.charts.plots else None
-        return handle is not None and handle.data[-1].max() == 1.0 and "→ 80 at" in handle.series[-1]["label"]
+        return handle is not None and handle.data[-1].max() == 1.0 and "→ 80 at" in app.charts.newest_change.content
 
     wait_until(marked)
 

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 import viser
 
-from cdm_console.console.change_marks import Change
+from cdm_console.console.change_marks import NO_CHANGES, Change
 from cdm_console.console.history import SignalHistory
 from cdm_console.console.param_widgets import ParamWidgets, Refused
 from cdm_console.console.plots import ChartData, PlotPanel
@@ -27,6 +27,8 @@ class ChartsPanel:
             self.settings = ParamWidgets(gui, plot_params, settings.values,
                                          lambda name, value, _client: settings.set(name, value), on_refused,
                                          apply_interval_s=apply_interval_s, group_folders=False)
+            self.newest_change = gui.add_markdown(f"*{NO_CHANGES}*")
+            """The newest parameter change marked on the charts (dashed vertical lines), in words."""
         self.plots: PlotPanel | None = None
         self.updates = 0
         """Frames of chart data sent, over every chart this panel has shown."""
@@ -42,8 +44,8 @@ class ChartsPanel:
         """
         if self.plots is not None:
             self.plots.remove()
-        with self._container:
-            self.plots = PlotPanel(self._gui, specs, history, float(self._settings["plot_window_s"]), changes)
+        self.plots = PlotPanel(self._gui, self._container, specs, history, float(self._settings["plot_window_s"]),
+                               changes)
 
     def collect(self, history: SignalHistory, changes: Sequence[Change] = ()) -> list[ChartData]:
         """The data every chart will show, with the change marks (call with the runtime's lock held: it copies)."""
@@ -54,4 +56,7 @@ class ChartsPanel:
         """Push collected data to the browsers (no lock needed)."""
         assert self.plots is not None
         self.plots.send(data)
+        text = f"*Marked: {self.plots.newest}*" if self.plots.newest != NO_CHANGES else f"*{NO_CHANGES}*"
+        if self.newest_change.content != text:
+            self.newest_change.content = text
         self.updates += 1
