@@ -1,9 +1,10 @@
-"""The Studies tab: sweep one or two of the live run's parameters (or draw Monte-Carlo samples) in the background.
+"""The Studies tab: grid, Monte-Carlo or tuning studies of the live run's parameters, in the background.
 
 The study runs on a Dask cluster in its own thread (a LocalCluster leaving one core to the live run,
 or the scheduler typed in), so the live run keeps its pace. As rows arrive the progress bar, the
-cell table and the heatmap (or histogram) fill in; a "Load a cell" button puts that cell's values
-into the live run. Stored studies can be reopened, and their cells loaded the same way.
+cell table and the heatmap (or histogram, or tuning history) fill in; a "Load a cell" button puts
+that cell's values (or the tuning's best point) into the live run. Tuning takes each chosen
+parameter's range as LOW:HIGH. Stored studies can be reopened, and their cells loaded the same way.
 """
 
 from __future__ import annotations
@@ -27,12 +28,23 @@ from cdm_console.params import ParamError
 from cdm_console.studies import store
 from cdm_console.studies.grid import GridView, grid_view
 from cdm_console.studies.report import figures
-from cdm_console.studies.spec import Axis, StudyError, StudySpec, axis_values, validated
-from cdm_console.studies.summary import objective_of
+from cdm_console.studies.spec import (
+    Axis,
+    Constraint,
+    StudyError,
+    StudySpec,
+    Tuning,
+    axis_values,
+    parse_gain,
+    validated,
+)
+from cdm_console.studies.summary import objective_of, summarise, varied_names
 
 Refuse = Callable[[str, viser.ClientHandle | None], None]
 Report = Callable[[str], None]
 NONE = "(none)"
+#: The launch buttons and the kind of study each starts.
+KIND_OF = {"Grid": "grid", "Monte-Carlo": "mc", "Tune": "tune"}
 #: Least wall time between two redraws of the figure while rows arrive (the last one always draws).
 REDRAW_S = 0.5
 
@@ -80,13 +92,17 @@ class StudiesTab:
         with container:
             with gui.add_folder("New study"):
                 self.param1 = gui.add_dropdown("Parameter 1", (NONE,))
-                self.range1 = gui.add_text("Range 1", "", hint="START:STOP:COUNT, log:START:STOP:COUNT or V1,V2,...")
+                self.range1 = gui.add_text("Range 1", "", hint="START:STOP:COUNT, log:START:STOP:COUNT or V1,V2,...; "
+                                                               "tuning: LOW:HIGH")
                 self.param2 = gui.add_dropdown("Parameter 2", (NONE,))
                 self.range2 = gui.add_text("Range 2", "")
                 self.draws = gui.add_number("Monte-Carlo draws", 20, min=1, max=10_000, step=1)
-                self.objective = gui.add_text("Objective", "", hint="metric to rank by; empty: the run's first")
+                self.budget = gui.add_number("Tuning budget (runs)", 40, min=1, max=10_000, step=1)
+                self.objective = gui.add_text("Objective", "", hint="metric to rank by (tuning: to minimise); "
+                                                                    "empty: the run's first")
+                self.constraints = gui.add_text("Constraints", "", hint="METRIC OP NUMBER; ... e.g. tau_exceed_s == 0")
                 self.scheduler = gui.add_text("Scheduler", "", hint="tcp://HOST:8786; empty: a local cluster")
-                self.launch = gui.add_button_group("Launch", ("Grid", "Monte-Carlo", "Stop"))
+                self.launch = gui.add_button_group("Launch", (*KIND_OF, "Stop"))
             with gui.add_folder("Results"):
                 self.progress = gui.add_progress_bar(0.0)
                 self.status = gui.add_markdown("No study yet.")
@@ -140,7 +156,7 @@ class StudiesTab:
             return
         if self.running or (self._thread is not None and self._thread.is_alive()):
             raise StudyError("a study is already running; stop it first")
-        spec = validated(self.spec_from_form("grid" if which == "Grid" else "mc"))
+        spec = validated(self.spec_from_form(KIND_OF[which]))
         self._stop.clear()
         self._busy = True
         self._show(spec, {})
@@ -155,20 +171,28 @@ class StudiesTab:
             run, base = rt.spec, {**rt.spec.variant, **rt.changed_params()}
             calibration = rt.calibrations.get(run.robot, "none")
         name = f"{run.robot}-{kind}-{dt.datetime.now(dt.UTC):%Y%m%d-%H%M%S}"
+        chosen = [(p, r.strip()) for p, r in ((self.param1.value, self.range1.value),
+                                              (self.param2.value, self.range2.value)) if p != NONE]
         axes: tuple[Axis, ...] = ()
+        tuning = None
         if kind == "grid":
-            chosen = [(self.param1.value, self.range1.value), (self.param2.value, self.range2.value)]
-            axes = tuple(Axis(p, tuple(axis_values(r.strip(), f"Range of {p}"))) for p, r in chosen if p != NONE)
-            base = {k: v for k, v in base.items() if k not in {a.name for a in axes}}
-        return StudySpec(name, kind, run.robot, run.experiment, run.controller, calibration, base, axes,
-                         draws=int(self.draws.value) if kind == "mc" else 0, objective=self.objective.value.strip())
+            axes = tuple(Axis(p, tuple(axis_values(r, f"Range of {p}"))) for p, r in chosen)
+        if kind == "tune":
+            gains = dict(parse_gain(f"{p}={r}") for p, r in chosen)
+            tuning = Tuning(gains, int(self.budget.value))
+        varied = {a.name for a in axes} | set(tuning.gains if tuning else ())
+        constraints = tuple(Constraint.parse(c) for c in self.constraints.value.split(";") if c.strip())
+        return StudySpec(name, kind, run.robot, run.experiment, run.controller, calibration,
+                         {k: v for k, v in base.items() if k not in varied}, axes,
+                         draws=int(self.draws.value) if kind == "mc" else 0, tuning=tuning, constraints=constraints,
+                         objective=self.objective.value.strip())
 
     def _work(self, spec: StudySpec) -> None:
         from cdm_console.studies.engine import StudyInterrupted, dask_client, run_study
 
         workers = max(1, (os.cpu_count() or 2) - 1)  # leave a core to the live run
         try:
-            with dask_client(self.scheduler.value.strip() or None, workers) as client:
+            with dask_client(self.scheduler.value.strip() or None, workers, warm=spec) as client:
                 run_study(spec, client, root=self._root, stop=self._stop, on_row=self._arrived)
             self._report(f"Study {spec.name} finished: {len(self.rows)} runs")
         except StudyInterrupted:
@@ -204,6 +228,12 @@ class StudiesTab:
                         lambda value, client: self.load_cell(float(value), y, client), event.target.value,
                         event.client))
                     self._cells.append(group)
+        if spec.kind == "tune":
+            with self.cells_folder:
+                group = self._gui.add_button_group("Tuning", ("Load the best point",))
+                group.on_click(lambda event: self._guarded(lambda _, client: self.load_best(client),
+                                                           event.target.value, event.client))
+                self._cells.append(group)
         self._redraw(force=True)
 
     def _redraw(self, force: bool = False) -> None:
@@ -223,6 +253,8 @@ class StudiesTab:
         objective = objective_of(spec, rows)
         if spec.kind == "grid" and len(spec.axes) <= 2:
             self.table.content = cell_table(grid_view(spec, rows, objective), objective)
+        if spec.kind == "tune":
+            self.table.content = "  \n".join(summarise(spec, rows).lines(spec)[1:])  # markdown line breaks
         if rows and (spec.kind != "mc" or any(r["status"] == "ok" for r in rows)):
             self.image.image = render(figures(spec, rows, objective)[0])
 
@@ -236,7 +268,22 @@ class StudiesTab:
         """Put a cell's parameter values into the live run (as changes asked for by `client`'s operator)."""
         spec = self.spec
         assert spec is not None and spec.kind == "grid"
-        values = {spec.axes[0].name: x, **({} if y is None else {spec.axes[1].name: y})}
+        self._load({spec.axes[0].name: x, **({} if y is None else {spec.axes[1].name: y})}, client)
+
+    def load_best(self, client: viser.ClientHandle | None = None) -> None:
+        """Put the tuning's best point so far (stable, within constraints) into the live run."""
+        spec = self.spec
+        assert spec is not None and spec.kind == "tune"
+        with self._lock:
+            rows = [self.rows[k] for k in sorted(self.rows)]
+        best = summarise(spec, rows).best
+        if best is None:
+            raise StudyError("no run of this tuning is stable and within its constraints yet")
+        self._load({name: best[f"param.{name}"] for name in varied_names(spec)}, client)
+
+    def _load(self, values: dict[str, Any], client: viser.ClientHandle | None) -> None:
+        spec = self.spec
+        assert spec is not None
         if spec.robot != (self._runtime.spec.robot if self._runtime.spec else None):
             raise StudyError(f"this study is of {spec.robot}; switch the live run to it first")
         actor = None if self._sharing is None else self._sharing.actor_of(client)

@@ -1,7 +1,11 @@
-"""`cdm-console bench --study`: runs/s of a 100-run LIMS Exp 1 grid on a LocalCluster of 1 and of 2 workers.
+"""`cdm-console bench --study`: a 100-run LIMS Exp 1 grid on a LocalCluster of 1 and of 2 workers.
 
-Wall time includes the cluster's start-up. The study is written to a temporary sessions root, so the
-benchmark leaves nothing behind.
+For each worker count it prints the cluster's start-up (worker processes, with this process warming
+the numba cache meanwhile), the runs' phase, the whole wall time (start-up and shutdown included),
+runs/s once the cluster is up and over the whole wall time, and the CPU seconds each run took (which
+other processes' load does not inflate). The load average is printed before and after: numbers
+taken on a busy machine are not comparable with a quiet one's. The study is written to a temporary
+sessions root, so the benchmark leaves nothing behind.
 """
 
 from __future__ import annotations
@@ -9,6 +13,7 @@ from __future__ import annotations
 import os
 import tempfile
 import time
+from dataclasses import dataclass
 
 from cdm_console.studies.engine import dask_client, run_study
 from cdm_console.studies.spec import Axis, StudySpec, validated
@@ -18,23 +23,62 @@ BENCH_AXES = (Axis("A", tuple(float(a) for a in range(400, 1400, 100))),
               Axis("B", tuple(float(b) for b in range(4, 24, 2))))
 
 
-def bench_study(worker_counts: tuple[int, ...] = (1, 2)) -> dict[int, float]:
-    """Print and return runs/s of the 100-run grid for each worker count."""
-    rates: dict[int, float] = {}
-    print(f"{'workers':>7s} {'runs':>5s} {'failed':>6s} {'wall s':>8s} {'runs/s':>8s}   "
-          "(LIMS exp1, 10 x 10 grid of A, B;"
-          f" {os.cpu_count()} cores; wall includes the cluster start)")
+@dataclass(frozen=True)
+class Timing:
+    """One worker count's measurement (seconds)."""
+
+    runs: int
+    failed: int
+    start_s: float
+    runs_s: float
+    wall_s: float
+    cpu_per_run_s: float
+
+    @property
+    def rate(self) -> float:
+        """Runs per second once the cluster is up."""
+        return self.runs / self.runs_s
+
+    @property
+    def overall_rate(self) -> float:
+        """Runs per second over the whole wall time (start-up and shutdown included)."""
+        return self.runs / self.wall_s
+
+
+def _load() -> str:
+    return ", ".join(f"{v:.2f}" for v in os.getloadavg())
+
+
+def time_study(workers: int) -> Timing:
+    """Run the 100-run grid on a fresh LocalCluster of `workers` workers."""
+    with tempfile.TemporaryDirectory() as root:
+        spec = validated(StudySpec(f"bench-{workers}", "grid", "lims_elbow", "exp1", "proposed", axes=BENCH_AXES))
+        start = time.perf_counter()
+        with dask_client(workers=workers, warm=spec) as client:
+            up = time.perf_counter()
+            rows = run_study(spec, client, root=root)
+            done = time.perf_counter()
+        wall = time.perf_counter() - start
+    cpu = sum(r["cpu_s"] for r in rows) / max(len(rows), 1)
+    return Timing(len(rows), sum(r["status"] != "ok" for r in rows), up - start, done - up, wall, cpu)
+
+
+def bench_study(worker_counts: tuple[int, ...] = (2, 1)) -> dict[int, Timing]:
+    """Print and return the grid's timings for each worker count (the most workers first: the first measurement
+    also pays for reading the libraries from disk, so the speed-up is not flattered)."""
+    print(f"study bench: LIMS exp1 (proposed), 10 x 10 grid of A, B; {os.cpu_count()} cores; "
+          f"load average before: {_load()}")
+    print(f"{'workers':>7s} {'runs':>5s} {'failed':>6s} {'start s':>8s} {'runs s':>7s} {'wall s':>7s} "
+          f"{'runs/s':>7s} {'runs/s all':>10s} {'CPU s/run':>10s}")
+    timings: dict[int, Timing] = {}
     for workers in worker_counts:
-        with tempfile.TemporaryDirectory() as root:
-            spec = validated(StudySpec(f"bench-{workers}", "grid", "lims_elbow", "exp1", "proposed", axes=BENCH_AXES))
-            start = time.perf_counter()
-            with dask_client(workers=workers) as client:
-                rows = run_study(spec, client, root=root)
-            wall = time.perf_counter() - start
-        rates[workers] = len(rows) / wall
-        failed = sum(r["status"] != "ok" for r in rows)
-        print(f"{workers:7d} {len(rows):5d} {failed:6d} {wall:8.1f} {rates[workers]:8.2f}", flush=True)
-    if 1 in rates and len(rates) > 1:
-        most = max(rates)
-        print(f"speed-up with {most} workers: {rates[most] / rates[1]:.2f}x")
-    return rates
+        t = timings[workers] = time_study(workers)
+        print(f"{workers:7d} {t.runs:5d} {t.failed:6d} {t.start_s:8.1f} {t.runs_s:7.1f} {t.wall_s:7.1f} "
+              f"{t.rate:7.2f} {t.overall_rate:10.2f} {t.cpu_per_run_s:10.3f}", flush=True)
+    print("runs/s: once the cluster is up; runs/s all: over the whole wall time (start-up and shutdown included)")
+    if 1 in timings and len(timings) > 1:
+        most = max(timings)
+        print(f"speed-up with {most} workers: {timings[most].rate / timings[1].rate:.2f}x runs/s once up, "
+              f"{timings[most].overall_rate / timings[1].overall_rate:.2f}x over the whole wall time")
+    print(f"load average after: {_load()} (other processes' load slows the wall times; CPU s/run is unaffected)")
+    return timings

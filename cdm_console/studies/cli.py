@@ -89,6 +89,8 @@ def _add_base_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--constraint", action="append", default=[], metavar="'METRIC OP NUMBER'")
     parser.add_argument("--objective", default="", metavar="METRIC", help="metric to minimise or rank by")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--save-sessions", action="store_true",
+                        help="also record every run's session (in the study folder's sessions/)")
 
 
 def spec_from_args(args: argparse.Namespace) -> StudySpec:
@@ -96,7 +98,8 @@ def spec_from_args(args: argparse.Namespace) -> StudySpec:
     data: dict[str, Any] = {"name": args.name, "kind": args.study_command, "robot": args.robot,
                             "experiment": args.experiment, "controller": args.controller,
                             "calibration": args.calibration, "base": parse_assignments(args.assignments),
-                            "seed": args.seed, "constraints": args.constraint, "objective": args.objective}
+                            "seed": args.seed, "constraints": args.constraint, "objective": args.objective,
+                            "sessions": args.save_sessions}
     if args.study_command == "mc":
         data["draws"] = args.draws
     spec = spec_from_dict(data, "command line")
@@ -136,7 +139,7 @@ def _run(spec: StudySpec, args: argparse.Namespace) -> int:
     prepare(spec)  # refuse a different stored spec before starting a cluster
     bar = ProgressBar(quiet=args.quiet)
     try:
-        with dask_client(args.scheduler, args.workers) as client:
+        with dask_client(args.scheduler, args.workers, warm=spec) as client:
             rows = run_study(spec, client, on_row=bar.update)
     except StudyInterrupted:
         bar.close()

@@ -1,12 +1,16 @@
 """Running a study on Dask: a LocalCluster by default, an existing scheduler with `--scheduler`.
 
-Each run is `evaluate(...)` submitted as a task; rows are stored as they arrive, so an interrupted
-study resumes with only its missing runs. Ctrl-C cancels the outstanding tasks and keeps the rows.
+Runs are submitted in batches (`evaluate_batch`, several runs a task, so that scheduling costs
+little next to the runs) to single-threaded worker processes; rows are stored as they arrive, so an
+interrupted study resumes with only its missing runs. Ctrl-C cancels the outstanding tasks and keeps
+the rows. Before a LocalCluster's workers get their first task, this process builds the base run and
+takes a tick, so a cold numba cache is compiled once (here) and every worker loads it.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import os
 import shutil
 import threading
@@ -19,24 +23,59 @@ from typing import Any
 import dask
 from distributed import Client, LocalCluster, as_completed
 
-from cdm_console.studies.evaluate import evaluate, worker_name
+from cdm_console.studies.evaluate import RunBase, evaluate_batch, robot_digest, worker_name
 from cdm_console.studies.points import planned_points
 from cdm_console.studies.spec import StudyError, StudySpec, validated
-from cdm_console.studies.store import SPEC_FILE, flatten, load_rows, load_spec, save_rows, save_spec, study_dir
+from cdm_console.studies.store import (
+    SPEC_FILE,
+    flatten,
+    load_rows,
+    load_spec,
+    save_rows,
+    save_run_session,
+    save_spec,
+    study_dir,
+)
 
 #: Called with (row, rows done, rows planned) as each row arrives.
 RowCallback = Callable[[dict[str, Any], int, int], None]
 #: Least time between two rewrites of rows.parquet while rows stream in (the last one is always written).
 SAVE_INTERVAL_S = 0.5
+#: Most runs in one task: enough that a task's overhead is small next to its runs, few enough that
+#: rows stream in and the last tasks share out evenly (a batch is also at most a quarter of a worker's share).
+MAX_BATCH = 8
 
 
 class StudyInterrupted(Exception):
     """Ctrl-C stopped the study; the rows that finished are stored."""
 
 
+def run_base(spec: StudySpec) -> RunBase:
+    """What every run of `spec` shares, with the robot file's digest as this machine has it."""
+    return RunBase(spec.robot, spec.experiment, spec.controller, spec.calibration, robot_digest(spec.robot),
+                   spec.sessions)
+
+
+def warm_up(spec: StudySpec) -> None:
+    """Build the base run and take a tick in this process, so that a cold numba cache compiles once, here."""
+    from cdm_console.registry import get_kit
+
+    sim = get_kit(spec.robot).build(spec.experiment, spec.controller, overrides=dict(spec.base),
+                                    calibration=spec.calibration)
+    step_many = getattr(sim, "step_many", None)
+    if step_many is not None:
+        step_many(1)
+    sim.step()
+
+
 @contextmanager
-def dask_client(scheduler: str | None = None, workers: int | None = None) -> Iterator[Client]:
-    """A client of `scheduler`, or of a LocalCluster of `workers` single-threaded processes (default: one a core)."""
+def dask_client(scheduler: str | None = None, workers: int | None = None,
+                warm: StudySpec | None = None) -> Iterator[Client]:
+    """A client of `scheduler`, or of a LocalCluster of `workers` single-threaded processes (default: one a core).
+
+    With `warm`, a LocalCluster's workers start while this process warms the numba cache for that
+    study (`warm_up`); the client is handed out once both are done.
+    """
     if scheduler:
         try:
             client = Client(scheduler, timeout="10s")
@@ -47,12 +86,33 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
             yield client
         return
     n = workers or os.cpu_count() or 1
+    warming = threading.Thread(target=_quiet(warm_up), args=(warm,), name="cdm-warm-up") if warm else None
+    if warming is not None:
+        warming.start()
     # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
     # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
     with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s"}), \
             LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                          silence_logs=logging.CRITICAL) as cluster, Client(cluster, timeout="180s") as client:
+        if warming is not None:
+            warming.join()
         yield client
+
+
+def _quiet(func: Callable[[StudySpec], None]) -> Callable[[StudySpec], None]:
+    """`func`, with any failure left to the runs themselves (each reports its own as a row)."""
+    def call(spec: StudySpec) -> None:
+        try:
+            func(spec)
+        except Exception:  # a warm-up that fails costs nothing: each run reports its own failure as a row
+            return
+
+    return call
+
+
+def batch_size(points: int, workers: int) -> int:
+    """Runs per task for `points` runs on `workers` workers (1 to MAX_BATCH)."""
+    return max(1, min(MAX_BATCH, math.ceil(points / (4 * max(workers, 1)))))
 
 
 def prepare(spec: StudySpec, root: str | Path | None = None) -> dict[int, dict[str, Any]]:
@@ -84,8 +144,13 @@ class Recorder:
         self._saved = 0.0
         self._named_checked = False
 
-    def add(self, row: dict[str, Any]) -> None:
-        """Keep one flat row, store the table (at most every SAVE_INTERVAL_S), tell the callback."""
+    def add(self, run: int, evaluated: dict[str, Any]) -> None:
+        """Keep one row (its recorded session unpacked into the study), store the table (at most every
+        SAVE_INTERVAL_S), tell the callback."""
+        session = evaluated.pop("session", None)
+        row = flatten(run, evaluated)
+        if self.spec.sessions:
+            row["session"] = save_run_session(self.spec.name, run, session, self.root) if session else ""
         if row["status"] == "ok" and not self._named_checked:
             check_metric_names(self.spec, row)
             self._named_checked = True
@@ -108,17 +173,20 @@ def evaluate_points(client: Client, spec: StudySpec, points: list[tuple[int, dic
 
     Ctrl-C, or `stop` being set (checked as each row arrives), cancels what is left: StudyInterrupted.
     """
-    futures = {client.submit(evaluate, spec.robot, spec.experiment, spec.controller, spec.calibration, values,
-                             pure=False): run for run, values in points}
+    base = run_base(spec)
+    size = batch_size(len(points), len(client.scheduler_info().get("workers", {})))
+    batches = [points[i:i + size] for i in range(0, len(points), size)]
+    futures = {client.submit(evaluate_batch, base, batch, pure=False): batch for batch in batches}
     try:
         for future in as_completed(futures):
-            run = futures[future]
             try:
-                row = future.result()
-            except Exception as exc:  # a lost worker or an unpicklable result is that run's row, not the end
-                row = {"status": "error", "reason": f"{type(exc).__name__}: {exc}", "wall_s": 0.0,
-                       "worker": worker_name()}
-            recorder.add(flatten(run, row))
+                done = future.result()
+            except Exception as exc:  # a lost worker or an unpicklable result is its runs' rows, not the end
+                failed = {"status": "error", "reason": f"{type(exc).__name__}: {exc}", "wall_s": 0.0, "cpu_s": 0.0,
+                          "worker": worker_name()}
+                done = [(run, dict(failed)) for run, _ in futures[future]]
+            for run, row in done:
+                recorder.add(run, row)
             if stop is not None and stop.is_set():
                 raise KeyboardInterrupt
     except KeyboardInterrupt:

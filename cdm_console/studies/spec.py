@@ -102,6 +102,8 @@ class StudySpec:
     constraints: tuple[Constraint, ...] = ()
     objective: str = ""
     """Metric to minimise (tuning) or rank by (best cell); empty: the run's first metric."""
+    sessions: bool = False
+    """Also record each run's session (in the study folder's `sessions/`)."""
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for spec.yaml."""
@@ -249,7 +251,7 @@ def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
     if not isinstance(data, dict):
         raise StudyError(f"{where}: expected a mapping of study fields")
     known = {"name", "kind", "robot", "experiment", "controller", "calibration", "base", "axes", "draws", "seed",
-             "tuning", "constraints", "objective"}
+             "tuning", "constraints", "objective", "sessions"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise StudyError(f"{where}: unknown field {unknown[0]!r}; allowed: {', '.join(sorted(known))}")
@@ -277,5 +279,11 @@ def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
         calibration=str(data.get("calibration", "none")), base=dict(data.get("base") or {}), axes=axes,
         draws=int(data.get("draws", 0)), seed=int(data.get("seed", 0)), tuning=tuning,
         constraints=tuple(Constraint.parse(c) for c in data.get("constraints") or ()),
-        objective=str(data.get("objective") or ""),
+        objective=str(data.get("objective") or ""), sessions=_flag(data.get("sessions", False), f"{where}: sessions"),
     )
+
+
+def _flag(value: Any, where: str) -> bool:
+    if not isinstance(value, bool):
+        raise StudyError(f"{where}: expected true or false, got {value!r}")
+    return value

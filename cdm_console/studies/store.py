@@ -1,6 +1,7 @@
 """Where studies live: `<sessions root>/studies/<name>/` with `spec.yaml` and `rows.parquet`.
 
-Rows are flat columns: `run`, `status`, `reason`, `wall_s`, `worker`, then `param.<name>` for every
+Rows are flat columns: `run`, `status`, `reason`, `wall_s`, `cpu_s`, `worker` (and `session`, the
+run's recorded session in the study's `sessions/` folder, when the study records them), then `param.<name>` for every
 parameter of the run, `metric.<name>` for every scalar metric and `cond.<eq>` for each paper's
 sufficient condition. Parquet (pyarrow) so that pandas (`read_parquet`) and polars read it as it is;
 the file is rewritten atomically as rows arrive, so an interrupted study keeps what finished.
@@ -23,6 +24,9 @@ if TYPE_CHECKING:
 
 SPEC_FILE = "spec.yaml"
 ROWS_FILE = "rows.parquet"
+#: The study's recorded sessions (one per run, on request): a sessions root of their own, so that
+#: `CDM_CONSOLE_SESSIONS=<study folder>/sessions cdm-console sessions ...` lists, replays and exports them.
+SESSIONS_DIR = "sessions"
 
 
 def studies_root(root: str | Path | None = None) -> Path:
@@ -66,10 +70,25 @@ def load_spec(name: str, root: str | Path | None = None) -> StudySpec:
 def flatten(run: int, row: dict[str, Any]) -> dict[str, Any]:
     """One evaluated row as flat columns."""
     flat = {"run": run, "status": row["status"], "reason": row["reason"], "wall_s": float(row["wall_s"]),
-            "worker": row["worker"]}
+            "cpu_s": float(row.get("cpu_s", 0.0)), "worker": row["worker"]}
     for prefix, key in (("param", "params"), ("metric", "metrics"), ("cond", "conditions")):
         flat.update({f"{prefix}.{k}": v for k, v in row.get(key, {}).items()})
     return flat
+
+
+def save_run_session(name: str, run: int, zipped: bytes, root: str | Path | None = None) -> str:
+    """Unpack a run's recorded session (zipped by the worker) into the study's sessions folder; its name."""
+    import io
+    import zipfile
+
+    from cdm_console.studies.evaluate import session_name
+
+    session = session_name(run)
+    folder = study_dir(name, root) / SESSIONS_DIR / session
+    shutil.rmtree(folder, ignore_errors=True)
+    with zipfile.ZipFile(io.BytesIO(zipped)) as archive:
+        archive.extractall(folder)  # zipfile drops absolute paths and '..' from member names
+    return session
 
 
 def save_rows(name: str, rows: list[dict[str, Any]], root: str | Path | None = None) -> Path:

@@ -88,5 +88,10 @@ def scheduler(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 
 
 def test_scheduler_processes_give_identical_rows(scheduler: str, local_rows: list[dict], root: Path) -> None:
-    assert main([*TINY_GRID, "--name", "tiny", "--scheduler", scheduler]) == 0
-    assert results(store.load_rows("tiny")) == results(local_rows)
+    """...recording each run's session on the worker processes and shipping it back, without moving a metric."""
+    assert main([*TINY_GRID, "--name", "tiny", "--scheduler", scheduler, "--save-sessions"]) == 0
+    rows = store.load_rows("tiny")
+    assert results(rows) == results(local_rows)
+    sessions = store.study_dir("tiny") / store.SESSIONS_DIR
+    assert sorted(p.name for p in sessions.iterdir()) == sorted(r["session"] for r in rows) == \
+        [f"run-{run:05d}" for run in range(4)]

@@ -13,6 +13,7 @@ import pytest
 
 from cdm_console.cli import main
 from cdm_console.studies import store
+from cdm_console.studies.engine import run_base
 from cdm_console.studies.evaluate import evaluate
 from cdm_console.studies.points import planned_points
 from cdm_console.studies.spec import Axis, Constraint, StudySpec, Tuning, validated
@@ -22,7 +23,7 @@ CONSTRAINTS = (Constraint.parse("tau_exceed_s == 0"),)
 
 
 def _rows(spec: StudySpec, points: list) -> dict:
-    return {run: store.flatten(run, evaluate(spec.robot, spec.experiment, spec.controller, "none", values))
+    return {run: store.flatten(run, evaluate(run_base(spec), values))
             for run, values in points}
 
 

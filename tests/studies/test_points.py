@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from cdm_console.registry import KITS, get_kit
-from cdm_console.studies.engine import check_metric_names
-from cdm_console.studies.evaluate import evaluate
+from cdm_console.studies.engine import check_metric_names, run_base
+from cdm_console.studies.evaluate import RunBase, evaluate
 from cdm_console.studies.points import planned_points
 from cdm_console.studies.spec import Axis, Constraint, StudyError, StudySpec, Tuning, parse_axis, validated
 from cdm_console.studies.store import flatten
@@ -53,7 +53,7 @@ def test_tuning_asks_do_not_depend_on_how_a_batch_is_run() -> None:
     def runner(rows: dict, reverse: bool):
         def run_batch(points: list) -> None:
             for run, values in sorted(points, reverse=reverse):
-                rows[run] = flatten(run, evaluate(spec.robot, spec.experiment, spec.controller, "none", values))
+                rows[run] = flatten(run, evaluate(run_base(spec), values))
         return run_batch
 
     first: dict = {}
@@ -75,5 +75,5 @@ def test_unknown_metric_is_refused_once_a_run_reports() -> None:
 
 
 def test_a_point_breaking_a_declared_relation_is_an_invalid_row() -> None:
-    row = evaluate("cdsm_3dof", "charging", "theorem1", "none", {"T_min": 400.0, "T_max": 300.0})
+    row = evaluate(RunBase("cdsm_3dof", "charging", "theorem1"), {"T_min": 400.0, "T_max": 300.0})
     assert row["status"] == "invalid" and row["reason"] == "T_min = 400 N, T_max = 300 N: expected T_min < T_max"
