@@ -16,6 +16,7 @@ from playwright.sync_api import Browser, expect
 
 from cdm_console.console.app import ConsoleApp
 from cdm_console.studies import store
+from cdm_console.studies.summary import summarise
 
 from .conftest import VIEWPORT
 from .operator import choose, clear_notifications, open_console, open_tab
@@ -84,4 +85,38 @@ def test_launch_grid_watch_cells_fill_and_load_one(studies_console: ConsoleApp, 
 
     # the study is stored and can be reopened
     assert tab.stored.options == (tab.spec.name,)
+    page.close()
+
+
+def test_tune_one_gain_and_load_the_best_point(studies_console: ConsoleApp, browser: Browser) -> None:
+    """A 4-run tuning of A (run 0 is the robot file's A) under a constraint; its best point goes into the live run."""
+    app = studies_console
+    tab = app.studies
+    page = open_console(browser, app, VIEWPORT)
+    open_tab(page, "Studies")
+    choose(page, "Parameter 1", "A")
+    fill(page, "Range 1", "300:1500")
+    choose(page, "Parameter 2", "(none)")
+    fill(page, "Tuning budget (runs)", "4")
+    fill(page, "Objective", "mae_deg")
+    fill(page, "Constraints", "tau_exceed_s == 0")
+    wait_until(lambda: (tab.param1.value, tab.range1.value, tab.param2.value, tab.budget.value, tab.objective.value,
+                        tab.constraints.value) == ("A", "300:1500", "(none)", 4, "mae_deg", "tau_exceed_s == 0"))
+    page.get_by_role("button", name="Tune").click()
+    expect(page.get_by_text(re.compile(r"\(tune\): \d of 4 runs"))).to_be_visible(timeout=30_000)
+    wait_until(lambda: not tab.running, timeout_s=STUDY_TIMEOUT_S)
+    expect(page.get_by_text(re.compile(r"4 of 4 runs, 0 failed"))).to_be_visible(timeout=30_000)
+    rows = store.load_rows(tab.spec.name)
+    best = summarise(tab.spec, rows).best
+    assert len(rows) == 4 and rows[0]["param.A"] == 766.6 and best is not None
+    expect(page.get_by_text(re.compile(rf"best mae_deg = {best['metric.mae_deg']:.4g} at run {best['run']}")))\
+        .to_be_visible(timeout=30_000)
+
+    clear_notifications(page)
+    app.runtime.loop_at_end = True
+    app.runtime.reset()
+    app.runtime.resume()
+    page.get_by_role("button", name="Load the best point").click()
+    expect(page.get_by_text(f"Loaded into the live run: A = {best['param.A']:g}")).to_be_visible(timeout=30_000)
+    wait_until(lambda: app.runtime.sim.params["A"] == best["param.A"], timeout_s=60)
     page.close()
