@@ -77,3 +77,12 @@ def test_unknown_metric_is_refused_once_a_run_reports() -> None:
 def test_a_point_breaking_a_declared_relation_is_an_invalid_row() -> None:
     row = evaluate(RunBase("cdsm_3dof", "charging", "theorem1"), {"T_min": 400.0, "T_max": 300.0})
     assert row["status"] == "invalid" and row["reason"] == "T_min = 400 N, T_max = 300 N: expected T_min < T_max"
+
+
+
+def test_a_row_has_every_metric_a_claim_reads() -> None:
+    """A study's metrics are the claims ledger's own (run_metrics), so a study can rank by any metric a claim checks."""
+    from cdm_console.claims.runs import run_metrics
+
+    row = evaluate(RunBase("lims_elbow", "exp2", "proposed"), {"tau_m": 5.0})
+    assert row["status"] == "ok" and row["metrics"] == run_metrics("lims_elbow", "exp2", {"tau_m": 5.0}, "proposed")
