@@ -104,6 +104,8 @@ class StudySpec:
     constraints: tuple[Constraint, ...] = ()
     objective: str = ""
     """Metric to minimise (tuning) or rank by (best cell); empty: the run's first metric."""
+    sessions: bool = False
+    """Also record each run's session (in the study folder's `sessions/`)."""
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for spec.yaml."""
@@ -271,6 +273,7 @@ class SpecFile(Section):
     tuning: TuningFile | None = None
     constraints: list[str] | None = None
     objective: str | None = None
+    sessions: bool = False
 
 
 def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
@@ -293,5 +296,5 @@ def spec_from_dict(data: dict[str, Any], where: str = "spec") -> StudySpec:
         calibration=str(data.get("calibration", "none")), base=dict(data.get("base") or {}), axes=axes,
         draws=int(data.get("draws", 0)), seed=int(data.get("seed", 0)), tuning=tuning,
         constraints=tuple(Constraint.parse(c) for c in data.get("constraints") or ()),
-        objective=str(data.get("objective") or ""),
+        objective=str(data.get("objective") or ""), sessions=bool(data.get("sessions", False)),
     )
