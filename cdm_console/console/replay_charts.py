@@ -13,7 +13,7 @@ import numpy as np
 import viser
 import viser.uplot as uplot
 
-from cdm_console.console.change_marks import MARK_SCALE, mark_scale, mark_series, with_marks
+from cdm_console.console.change_marks import MARK_SCALE, NO_CHANGES, mark_scale, with_marks
 from cdm_console.console.plots import series_for
 from cdm_console.sessions.replay import frame_series
 from cdm_console.sessions.session import Session
@@ -34,6 +34,9 @@ class ReplayCharts:
         self.session = session
         self.overlay = overlay
         self.handles: list[tuple[PlotSpec, viser.GuiUplotHandle]] = []
+        self.newest = NO_CHANGES
+        """The newest recorded change drawn so far, in words (the marks' legend entry stays fixed: a chart
+        re-configured in place can lose its x window)."""
         start = float(session.t[0]) if len(session.t) else 0.0
         self._changes = [(float(c["t"]) - start, str(c["name"]), c["value"]) for c in session.param_changes]
         for spec in (spec_from_meta(raw) for raw in session.meta.get("plot_specs") or []):
@@ -68,9 +71,7 @@ class ReplayCharts:
                     for y in other[1:]
                 )
                 data = (*data, *resampled)
-            data, marks = with_marks(data, self._changes)
-            if marks != handle.series[-1]["label"]:
-                handle.series = (*handle.series[:-1], mark_series(marks))
+            data, self.newest = with_marks(data, self._changes)
             if data[0].size:
                 handle.data = data
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import viser
 
+from cdm_console.console.change_marks import NO_CHANGES
 from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.panels.header import HeaderPanel
@@ -368,9 +369,11 @@ class SessionsTab:
             if self.charts is not None:
                 self.charts.send(t - replay.t_start)
             state = "playing" if replay.playing else "paused"
+            marked = "" if self.charts is None or self.charts.newest == NO_CHANGES else \
+                f"  \n*Marked: {self.charts.newest}*"
             self.replay_status.content = (
                 f"**{replay.session.name}** — t = {t:.3f} s of {replay.t_start:.2f}–{replay.t_end:.2f} s, "
-                f"{state} at {replay.speed:g}×"
+                f"{state} at {replay.speed:g}×{marked}"
             )
             self._drawn_t = t
             return True

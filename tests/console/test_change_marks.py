@@ -62,6 +62,7 @@ def test_a_replay_marks_the_change_recorded_in_its_session(app: ConsoleApp, tmp_
 
     def marked() -> bool:
         handle = tab.charts.handles[0][1] if tab.charts and tab.charts.handles else None
-        return handle is not None and handle.data[-1].max() == 1.0 and "→ 80 at" in handle.series[-1]["label"]
+        return handle is not None and handle.data[-1].max() == 1.0 and "Marked: " in tab.replay_status.content \
+            and "→ 80 at" in tab.replay_status.content
 
     wait_until(marked)
