@@ -33,6 +33,10 @@ def clear_notifications(page: Page) -> None:
     """Close the notifications on screen (e.g. the browser's 'software WebGL' notice) before a screenshot."""
     for button in page.locator(".mantine-Notification-closeButton").all():
         button.click()
+    deadline = time.monotonic() + 30
+    while page.locator(".mantine-Notification-root").count():  # gone, not fading out in the screenshot
+        assert time.monotonic() < deadline, "a notification stayed on screen"
+        time.sleep(0.05)
 
 
 def client_of(app: ConsoleApp, page_index: int = -1) -> viser.ClientHandle:
