@@ -70,3 +70,24 @@ def test_warm_start_gives_the_same_answer_as_a_cold_start(desc) -> None:
         jac, wrench = _random_case(desc, rng)
         cold = TensionDistributor().solve(jac, wrench, 50.0, 1500.0)
         assert np.allclose(warm.solve(jac, wrench, 50.0, 1500.0).tensions, cold.tensions, atol=1e-9)
+
+
+def test_an_infeasible_wrench_does_not_jump_with_round_off(desc) -> None:
+    """Round-off (which differs between BLAS kernels and CPUs) moves the answer by round-off only.
+
+    When no lambda can relieve the worst cable, every candidate shares the largest violation; the
+    ranking's ties must be broken by the next measure, not by the last bits of the SVD.
+    """
+    rng, dist = np.random.default_rng(13), TensionDistributor()
+    infeasible = 0
+    for _ in range(300):
+        jac, wrench = _random_case(desc, rng)
+        wrench = wrench * 20
+        sol = dist.solve(jac, wrench, 100.0, 1500.0)
+        if sol.feasible:
+            continue
+        infeasible += 1
+        nudged = jac * (1 + 1e-14 * rng.standard_normal(jac.shape))
+        again = TensionDistributor().solve(nudged, wrench, 100.0, 1500.0)
+        assert np.abs(again.tensions - sol.tensions).max() < 1e-6
+    assert infeasible > 50

@@ -15,7 +15,11 @@ from typing import Any
 from cdm_console.registry import get_kit, robot_names
 from cdm_console.tables import run_job, table_jobs
 
+from .platform import fingerprint
+
 HERE = Path(__file__).resolve().parent
+PLATFORMS = HERE / "platform.json"
+"""Which numerical platform (platform.fingerprint) recorded each robot's golden file."""
 
 
 def golden_path(robot: str) -> Path:
@@ -43,11 +47,19 @@ def record(robot: str) -> list[dict[str, Any]]:
             for e, c, v, cal in jobs(robot)]
 
 
+def recorded_platforms() -> dict[str, str]:
+    """robot -> fingerprint of the platform that recorded its golden file."""
+    return json.loads(PLATFORMS.read_text()) if PLATFORMS.exists() else {}
+
+
 def main(robots: list[str]) -> None:
-    """Write the golden file of each robot."""
+    """Write the golden file of each robot and note the platform that wrote it."""
+    platforms = recorded_platforms()
     for robot in robots or robot_names():
         golden_path(robot).write_text(json.dumps(record(robot), indent=1, sort_keys=True) + "\n")
+        platforms[robot] = fingerprint()
         print(f"wrote {golden_path(robot)}")
+    PLATFORMS.write_text(json.dumps(platforms, indent=1, sort_keys=True) + "\n")
 
 
 if __name__ == "__main__":

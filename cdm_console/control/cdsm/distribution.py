@@ -5,7 +5,8 @@ an orthonormal basis of ker(J_hat) and J_hat^+ mu is orthogonal to it, that is t
 (least-energy) tension vector that produces mu. It is the projection of lambda = 0 onto a polytope
 in R^(m-n); with n = 3 joints and m = 6 cables it has 12 faces and at most 3 are active at the
 optimum, so every candidate active set is solved at once and the best KKT point is kept (exact,
-no iteration). If no lambda satisfies the bounds the least-violating candidate is clipped and
+no iteration). If no lambda satisfies the bounds the least-violating candidate (smallest largest
+violation, then smallest sum of squared violations, then least norm) is clipped and
 `feasible` is False.
 """
 

@@ -7,6 +7,11 @@ from numba import njit
 
 _TOL = 1e-9
 _FEAS_TOL = 1e-7
+_TIE_REL = 1e-9
+"""Two candidates whose measures differ by less than this (relative) tie: the next measure decides.
+Exact ties are common when no lambda can relieve the worst cable (every candidate then has the
+same largest violation); without this, round-off (which differs between BLAS kernels and CPUs)
+picked among them and tension set-points hundreds of newtons apart."""
 
 
 @njit(cache=True)
@@ -39,11 +44,30 @@ def _solve_small(g, r, size):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
+def _less_than(x, y):  # pragma: no cover - compiled
+    """-1, 0 or 1: x clearly below y, tied with y (within _TIE_REL), clearly above."""
+    if abs(x - y) <= _TIE_REL * max(1.0, abs(x), abs(y)):
+        return 0
+    return -1 if x < y else 1
+
+
+@njit(cache=True)
+def _less_violating(violation, squares, norm, best_violation, best_squares, best_norm):  # pragma: no cover
+    """Whether a candidate ranks before the best so far: (largest violation, sum of squares, norm)."""
+    for x, y in ((violation, best_violation), (squares, best_squares), (norm, best_norm)):
+        order = _less_than(x, y)
+        if order != 0:
+            return order < 0
+    return False
+
+
+@njit(cache=True)
 def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
     """Least-norm lambda with a @ lambda <= b over candidate active sets (rows of `sets`, -1 padded).
 
     Returns (lambda, index of the winning set or -1 for the empty set, feasible). When no candidate
-    is feasible the least-violating one is returned with feasible = False.
+    is feasible the least-violating one is returned with feasible = False: the smallest largest
+    violation, ties broken by the smallest sum of squared violations, then by the smallest norm.
     """
     dim = a.shape[1]
     best = np.zeros(dim)
@@ -52,6 +76,8 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
     fallback = np.zeros(dim)
     fallback_set = -1
     fallback_violation = np.inf
+    fallback_squares = np.inf
+    fallback_norm = np.inf
     g = np.zeros((3, 3))
     r = np.zeros(3)
     for idx in range(-1, sets.shape[0]):
@@ -78,11 +104,14 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
                 for d in range(dim):
                     lam[d] -= a[sets[idx, i], d] * nu[i]
         violation = 0.0
+        squares = 0.0
         for f in range(a.shape[0]):
             slack = -b[f]
             for d in range(dim):
                 slack += a[f, d] * lam[d]
-            violation = max(violation, slack)
+            if slack > 0.0:
+                squares += slack * slack
+                violation = max(violation, slack)
         norm = 0.0
         for d in range(dim):
             norm += lam[d] * lam[d]
@@ -90,8 +119,8 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
             if norm < best_norm:
                 best_norm, best_set = norm, idx
                 best[:] = lam
-        elif violation < fallback_violation:
-            fallback_violation, fallback_set = violation, idx
+        elif _less_violating(violation, squares, norm, fallback_violation, fallback_squares, fallback_norm):
+            fallback_violation, fallback_squares, fallback_norm, fallback_set = violation, squares, norm, idx
             fallback[:] = lam
     if best_set > -2:
         return best, best_set, True
