@@ -158,7 +158,7 @@ claims:
     value: "charging.theorem2.min_tension_n"
     check: "value > 0"
   - id: theorem1.tensions_tracked
-    why: "The desired tensions chatter: the robust term of (18)-(19) switches at the 4 ms tick even with eps1 widened to 0.8 (see the preset's note), so the distribution's output changes by 87 N rms from one tick to the next (PID: 3.4 N). The ball-screw loop of Theorem 3 on 100 N/mm with the 41 kg reflected slider mass cannot follow a 125 Hz switching demand, so the rms error (76 N) is essentially that chatter; PID's demand is smooth and its error is 10.9 N. Table 3's eps1 = 0.04 chatters more (preset note)."
+    why: "The desired tensions chatter: the robust term of (18)-(19) switches at the 4 ms tick even with eps1 widened to 0.8 (see the preset's note), so the distribution's output changes by 79 N rms from one tick to the next (PID: 3.4 N). The ball-screw loop of Theorem 3 on 100 N/mm with the 41 kg reflected slider mass cannot follow a 125 Hz switching demand, so the rms error (64 N) is essentially that chatter; PID's demand is smooth and its error is 10.9 N. Table 3's eps1 = 0.04 chatters more (preset note)."
     claim: "the tensions are well tracked (Theorem 3): rms tracking error below 10 % of the mean tension"
     where: "Sec. 6.2.2, Fig. 11"
     value: "charging.theorem1.tension_track_err_rms_n"
@@ -201,13 +201,13 @@ claims:
     value: "charging.theorem2.joint_err_norm_mean_s1"
     check: "value < charging.theorem1.joint_err_norm_mean_s1"
   - id: theorem2.error_grows_at_line
-    why: "At 5 s the reference acceleration jumps from the arc's cubic to the line's trapezoid, but with the assumed line (100 mm in 3 s, one third accelerating, Figure 6 missing) the jump is only 0.05 m/s² at the plug, a joint-torque step of well under 1 N·m against robust terms of tens of N·m: the error rises by 0.14 mrad (Theorem 2) and 0.4 mrad (Theorem 1). The paper's line is not given; the claim cannot be tested without its length and timing."
+    why: "At 5 s the reference acceleration jumps from the arc's cubic to the line's trapezoid, but with the assumed line (100 mm in 3 s, one third accelerating, Figure 6 missing) the jump is only 0.05 m/s² at the plug, a joint-torque step of well under 1 N·m against robust terms of tens of N·m: the error rises by 0.36 mrad with Theorem 1 and by round-off only (0 to 0.14 mrad, depending on the CPU's BLAS kernels) with Theorem 2. The paper's line is not given; the claim cannot be tested without its length and timing."
     claim: "the joint error grows markedly at 5-6 s (start of the line) with Theorem 2, not with Theorem 1"
     where: "Sec. 6.2.3, Figs. 8, 13"
     value: "charging.theorem2.joint_err_rise_line_s1"
     check: "value > 2 * charging.theorem1.joint_err_rise_line_s1 and value > 0.1 * charging.theorem2.joint_err_norm_max_s1"
   - id: pid.larger_tensions
-    why: "The tensions are the distribution's (17) for the same T_min = 100 N and T_max for every controller: their level is set by the internal force that keeps all six cables above T_min, and the mean |mu| differs little (PID 16.7, Theorem 1 17.7, Theorem 2 18.5 N·m), so the mean tensions agree within 2 % (244.6 / 246.0 / 249.7 N). The paper's PID drove its own tension set-points; with one shared distribution no controller can use larger tensions on average."
+    why: "The tensions are the distribution's (17) for the same T_min = 100 N and T_max for every controller: their level is set by the internal force that keeps all six cables above T_min, and the mean |mu| differs little (PID 16.7, Theorem 1 17.7, Theorem 2 18.5 N·m), so the mean tensions agree within 3 % (244.6 / 243.3 / 249.8 N). The paper's PID drove its own tension set-points; with one shared distribution no controller can use larger tensions on average."
     claim: "the PID's cable tensions are larger than both theorems' (more energy)"
     where: "Sec. 6.2.4, Figs. 11, 16, 18"
     value: "charging.pid.mean_tension_n"
