@@ -96,7 +96,7 @@ experiments:
       tau_hat_max_nm_window: *table3_max
   exp3:
     title: "Exp 3: 2-degree steps, 0.7 kg"
-    source: "Sec. IV Experiment 3 (step timing not given: 1 s per step, three up then three down)"
+    source: "Sec. IV Experiment 3; assumption: instant 2-deg steps, 1 s apart, three up then three down (timing and shape not given; instant because the paper has sigma saturate at each step, which the sim's steps do only with a rise of 0.05 s or less: see exp3.min_tension.proposed)"
     duration_s: 7
     controllers: [proposed, pid]
     set: {trajectory: steps, offset_deg: 0, step_deg: 2, step_period_s: 1.0, n_steps: 3, load_kg: 0.7, tau_m: 13.8}
@@ -113,7 +113,7 @@ experiments:
     paper: {}
   exp5:
     title: "Exp 5: stopped by a wooden stick"
-    source: "Sec. IV Experiment 5: theta_d = 23 pi/180 - pi/18 (1 - cos(2 pi t / 9)), tau_m = 5.7 N m"
+    source: "Sec. IV Experiment 5: theta_d = 23 pi/180 - pi/18 (1 - cos(2 pi t / 9)), tau_m = 5.7 N m, the stick's strength 1.2-3 N (its upper end here); assumption: no load (none given; 0.3 kg would already need -2.07 N·m of static torque at the stick, against the held -2.1 N·m), the stick met at theta_d(2 s) = 14.74 deg (contact from t = 2 s) at the tip (the largest lever, the least force: see exp5.stick_held)"
     duration_s: 18
     controllers: [proposed, pid]
     set: {trajectory: cosine_ramp, offset_deg: 23, amplitude_deg: -10, ramp_time_s: 4.5, tau_m: 5.7,
@@ -275,7 +275,7 @@ claims:
     paper: 1.0
     check: "0.5 <= value <= 2"
   - id: exp5.stick_held
-    why: "Held at the stick, theta_tilde reaches 10 deg (theta_d goes down to 3 deg), so sigma sits at -tau_m = -5.7 N·m and the link presses with the realised torque minus gravity: k/kbar tau_m = 3.72 N·m with the true f_kin known (calibration oracle), 4.54 N·m with the ideal one (its error adds 0.8 N·m), against |g(14.74 deg)| = 1.29 N·m without load. At a contact r from the joint the stick bears (|tau| - |g|)/r: at the tip (r = 0.27 m, the largest lever) 9.0 N (oracle) or 12.0 N (sim 12.1 N held, 13.4 N peak at impact), nearer the joint more (it grows as 1/r); the stick bears 1.2-3 N at its free end. A load lowers the force but raises |g|: at 0.3 kg |g| = 2.09 N·m already, so no load is compatible with the paper's held tau_hat of -2.1 N·m; even then 0.6 kg (oracle) or 0.95 kg (none) still break a 3 N stick at impact. The stick at 8 deg (the contact window 12-15 s read literally) gives 12.2 N. The held -2.1 N·m is exactly the sim's breaking point of a 3 N stick at the tip (-1.29 - 3 x 0.27); holding there needs the realised torque to be 0.37 of tau_m (k = 17 N/mm, not 'about 30') or a standing motor error of 0.73 deg (K1 q_tilde = 2.7 N·m at the drum, 9 x its static cable load of 0.29 N·m; in a static hold (14b) drives q_tilde to 0, sim 0.02 deg). No contact point, strength in 1.2-3 N or load holds the stick under the controller's own bound."
+    why: "Held at the stick, theta_tilde reaches 10 deg (theta_d goes down to 3 deg), so sigma sits at -tau_m = -5.7 N·m and the link presses with the realised torque minus gravity: k/kbar tau_m = 3.72 N·m with the true f_kin known (calibration oracle), 4.54 N·m with the ideal one (its error adds 0.8 N·m), against |g(14.74 deg)| = 1.29 N·m without load. At a contact r from the joint the stick bears (|tau| - |g|)/r: at the tip (r = 0.27 m, the largest lever) 9.0 N (oracle) or 12.0 N (sim 12.1 N held, 13.4 N peak at impact), nearer the joint more (it grows as 1/r); the stick bears 1.2-3 N at its free end. A load lowers the force but raises |g|, and the held -2.1 N·m caps |g| at 2.1 N·m (a load of at most 0.31 kg: |g(14.74 deg)| = 2.07 N·m at 0.3 kg), which still leaves (3.72 - 2.1)/0.27 = 6.0 N (oracle) or 9.0 N at the tip; the loads that would spare a 3 N stick statically (0.62 kg oracle, 0.93 kg none) contradict the held -2.1 N·m, and even 0.7 kg (oracle: 2.2 N held, 3.75 N at impact) or 0.95 kg (none) break it at impact. The stick at 8 deg (the contact window 12-15 s read literally) gives 12.2 N. The held -2.1 N·m is exactly the sim's breaking point of a 3 N stick at the tip (-1.29 - 3 x 0.27); holding there needs the realised torque to be 0.37 of tau_m (k = 17 N/mm, not 'about 30') or a standing motor error of 0.73 deg (K1 q_tilde = 2.7 N·m at the drum, 9 x its static cable load of 0.29 N·m; in a static hold (14b) drives q_tilde to 0, sim 0.02 deg). No contact point, strength in 1.2-3 N or load holds the stick under the controller's own bound."
     claim: "the proposed controller stops the link at the stick; the stick holds"
     where: "Sec. IV Exp 5, Figs. 10a, 11a"
     value: "exp5.proposed.stick_peak_force_n"
