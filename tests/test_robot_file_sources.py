@@ -11,6 +11,7 @@ from typing import Any
 import pytest
 import yaml
 
+from cdm_console.control.trajectories import TRAJECTORY_PARAMS
 from cdm_console.kits.lims_elbow import LimsKit
 from cdm_console.registry import ROBOTS_DIR
 from cdm_console.sim.lims.params import rig_params
@@ -45,13 +46,14 @@ def test_no_source_points_at_the_projects_own_issues(path: Path) -> None:
 
 
 def test_lims_experiment_numbers_are_not_copied_into_declared_defaults() -> None:
-    """A rig parameter an experiment sets keeps a neutral default (zero: off) unlike any experiment's number."""
+    """A rig or trajectory parameter an experiment sets has a default unlike any experiment's number
+    (zero, off, is allowed: no load, no offset); the numbers live in the robot file."""
     kit = LimsKit()
     values: dict[str, set[Any]] = {}
     for entry in kit.description.experiments.values():
         for layer in (entry.get("set") or {}, *(entry.get("variants") or [])):
             for name, value in layer.items():
                 values.setdefault(name, set()).add(value)
-    copies = [f"{p.name} = {p.default}" for p in rig_params(kit.description)
-              if p.default in values.get(p.name, set()) and p.default not in (0, False)]
+    copies = [f"{p.name} = {p.default}" for p in (*rig_params(kit.description), *TRAJECTORY_PARAMS)
+              if p.default in values.get(p.name, set()) and p.default not in (0, False) and not p.choices]
     assert copies == []

@@ -63,19 +63,20 @@ REACH = Relation(("trajectory", "offset_deg", "amplitude_deg", "step_deg", "n_st
                  f"the reference within ±{REACH_LIMIT_DEG:g} deg (cosine ramp: offset + 2 amplitude; "
                  "sine: |offset| + |amplitude|; steps: offset + n_steps step)")
 
+#: Generic defaults: each experiment of a robot file sets the shape and numbers it needs (the paper's live there).
 TRAJECTORY_PARAMS: tuple[Param, ...] = (
     Param("trajectory", "cosine_ramp", choices=TRAJECTORY_TYPES, group="trajectory",
           description="Reference type", relations=(REACH,)),
-    Param("offset_deg", 15.0, "deg", -80.0, 80.0, 0.5, "Angle at t = 0 (cosine ramp, sine, steps, hold)",
+    Param("offset_deg", 0.0, "deg", -80.0, 80.0, 0.5, "Angle at t = 0 (cosine ramp, sine, steps, hold)",
           group="trajectory"),
-    Param("amplitude_deg", 22.5, "deg", -45.0, 45.0, 0.5,
+    Param("amplitude_deg", 10.0, "deg", -45.0, 45.0, 0.5,
           "Cosine ramp: theta_d = offset + amplitude (1 - cos(pi t / T)); sine: offset + amplitude sin(omega t)",
           group="trajectory"),
-    Param("ramp_time_s", 18.0, "s", 0.5, 120.0, 0.5, "Cosine ramp half-period T", group="trajectory"),
-    Param("omega", 2.0 * math.pi, "rad/s", 0.1, 40.0, 0.1, "Sine angular frequency", group="trajectory"),
-    Param("step_deg", 2.0, "deg", -10.0, 10.0, 0.5, "Step height", group="trajectory"),
-    Param("step_period_s", 1.0, "s", 0.1, 20.0, 0.1, "Time between steps", group="trajectory"),
-    Param("n_steps", 3, "", 1, 20, 1, "Steps up, then the same number down", group="trajectory", integer=True),
+    Param("ramp_time_s", 10.0, "s", 0.5, 120.0, 0.5, "Cosine ramp half-period T", group="trajectory"),
+    Param("omega", 1.0, "rad/s", 0.1, 40.0, 0.1, "Sine angular frequency", group="trajectory"),
+    Param("step_deg", 1.0, "deg", -10.0, 10.0, 0.5, "Step height", group="trajectory"),
+    Param("step_period_s", 2.0, "s", 0.1, 20.0, 0.1, "Time between steps", group="trajectory"),
+    Param("n_steps", 2, "", 1, 20, 1, "Steps up, then the same number down", group="trajectory", integer=True),
     Param("waypoints", "0:0, 2:10, 4:-5, 6:0", group="trajectory", validator=_check_waypoints,
           description="Custom waypoints 'time_s:angle_deg, ...' joined by a clamped cubic spline"),
 )
