@@ -6,12 +6,14 @@ checked against the result, and the claims the experiments exist to show must ho
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from cdm_console.claims.cli import check_robot
 from cdm_console.claims.evaluate import ClaimResult, needed_runs, run_of
 from cdm_console.claims.readme import stale
 from cdm_console.kits.lims_elbow import KIT
+from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
 from cdm_console.sim.runner import run_to_end
 from cdm_console.tables import run_job, table_jobs
 
@@ -98,3 +100,19 @@ def test_exp5_held_torque_is_the_bound_scaled_by_k_over_kbar() -> None:
     assert rec["measurement.tau_hat"][held] == pytest.approx(-k / kbar * tau_m, abs=0.02)
     assert rec["truth.contact_force"][held].min() > 8.0
     assert not sim.metrics()["stick_broken"]
+
+
+def test_exp3_static_tension_is_the_papers_minimum_to_within_the_steps_excursion() -> None:
+    """The why of exp3.min_tension.proposed: before the first step the slack-side cable carries
+    F_p - |g(0)| / (2 n d) (g from the Pinocchio model with the 0.7 kg load), 11.3 N,
+    so the paper's 11.08 N leaves the steps almost no torque excursion; the sim's saturated steps slacken it."""
+    sim = KIT.build("exp3", "proposed")
+    run_to_end(sim)
+    rec, d = sim.record(), KIT.description
+    before = (rec["t"] > 0.5) & (rec["t"] < 1.0)
+    slack_side = np.minimum(rec["measurement.f1"], rec["measurement.f2"])
+    _, g = ElbowDynamics(build_model(d, sim.params["load_kg"])).terms(float(rec["truth.theta"][before].mean()), 0.0)
+    static = d.pretension_n - abs(g) / (2.0 * d.n_segments * d.d_m)  # static equilibrium: cable torque = g
+    assert slack_side[before] == pytest.approx(static, abs=0.05)
+    assert static == pytest.approx(11.3, abs=0.1)
+    assert slack_side[rec["t"] > 1.0].min() == 0.0 and sim.metrics()["sigma_saturated_s"] > 0.0
