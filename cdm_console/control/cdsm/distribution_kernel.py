@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from cdm_console.jit import njit
 
 _TOL = 1e-9
 _FEAS_TOL = 1e-7

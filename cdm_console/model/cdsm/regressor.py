@@ -6,8 +6,9 @@ link (the paper's z) and b across it (the paper's x), and I_k the inertia about 
 Phi(q, qd, qd_r, qdd_r) pi = M(q) qdd_r + C(q, qd) qd_r + g(q) + F qd_r, with the C that makes
 M_dot - 2C skew-symmetric (Property 3): C = sum_k m_k Jc_k^T Jc_k_dot over the link CoMs.
 The appendix's closed-form entries are garbled in the text, so Phi is derived here from the same
-parameterisation and checked against Pinocchio's rnea (tests). Only the controllers use it (the
-plant runs Pinocchio's aba); compiled with numba because they evaluate it every control tick.
+parameterisation and checked against Pinocchio's rnea (tests). The controllers use it with their
+estimate of pi; the plant uses it with the pi identified from Pinocchio's rnea at build time and
+checked against its aba (rigid_body.py). Compiled with numba: both evaluate it at every step.
 """
 
 from __future__ import annotations
@@ -15,7 +16,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from cdm_console.jit import njit
 
 GRAVITY_M_S2 = 9.81
 N_PARAMS = 13

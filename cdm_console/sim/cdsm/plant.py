@@ -4,12 +4,14 @@ State: joint angles q and rates, slider positions x (reel-in positive, x = D * m
 rates. Each cable is inextensible along its route and elastic at its input side (rope plus load
 cell lumped): input tension tau0 = max(0, k*delta + c*delta_dot), delta = l(q) + x - l_free.
 Segment tensions follow by capstan friction (routing.py), the generalised joint force is
-J tau0 + external - F q_dot, and the joint accelerations are Pinocchio's `aba` on the model built
-from the URDF, at every plant step (the regressor of model/cdsm/regressor.py belongs to the
-controllers). Each slider obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot
-+ C_T x_dot), read with x positive where the cable is reeled in (the paper's minus sign is its
-direction convention; with it the slider terms would add energy). Semi-implicit Euler; the cable
-forces and the update are compiled (plant_kernel.py).
+J tau0 + external - F q_dot, and the joint accelerations are those of the model built from the URDF
+with Pinocchio: its rigid-body terms are identified from Pinocchio's rnea when the plant is built and
+checked there against its crba and aba (model/cdsm/rigid_body.py), then evaluated compiled at every
+plant step (the plant's pi is the truth; the controllers keep their own estimate). Each slider
+obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot + C_T x_dot), read
+with x positive where the cable is reeled in (the paper's minus sign is its direction
+convention; with it the slider terms would add energy). Semi-implicit Euler; all plant
+steps of a tick run in one compiled call (plant_kernel.py).
 """
 
 from __future__ import annotations
@@ -21,8 +23,9 @@ import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
 from cdm_console.model.cdsm.dynamics import build_model, link_parameters
+from cdm_console.model.cdsm.rigid_body import identify
 from cdm_console.model.cdsm.routing import CableRouting, CableState
-from cdm_console.sim.cdsm.plant_kernel import cable_forces, euler_update
+from cdm_console.sim.cdsm.plant_kernel import advance
 
 
 @dataclass
@@ -46,6 +49,7 @@ class CdsmPlant:
         self.data = self.model.createData()
         self.friction = joint_friction
         self.lengths = np.array(desc.arm.lengths_m)
+        self.rigid_body = identify(self.model, self.lengths)
         self.k = cable_stiffness
         self.c = desc.cable_damping
         self.dt = plant_step_s
@@ -80,13 +84,9 @@ class CdsmPlant:
         steps = max(1, round(duration_s / self.dt))
         dt = duration_s / steps
         s, r = self.state, self.routing
-        slider_force = motor_torque / self.lead
-        mu, v_sat, model, data = float(r.mu), float(r.v_sat_m_s), self.model, self.data
-        for _ in range(steps):
-            tension, force = cable_forces(s.q, s.v, s.x, s.xd, self.external_torque, self.friction, self.lengths,
-                                          r.bodies, r.local_m, r.entry_dirs, mu, v_sat, self.free_length, self.k,
-                                          self.c)
-            acc = pin.aba(model, data, s.q, s.v, force)
-            euler_update(s.q, s.v, s.x, s.xd, acc, slider_force, tension, dt, self.mass, self.damping)
+        tension = advance(s.q, s.v, s.x, s.xd, steps, dt, motor_torque / self.lead, self.external_torque,
+                          self.friction, self.lengths, r.bodies, r.local_m, r.entry_dirs, float(r.mu),
+                          float(r.v_sat_m_s), self.free_length, self.k, self.c, self.rigid_body, self.mass,
+                          self.damping)
         self.tension = tension
         self.cables = r.evaluate(s.q, s.v, self.desc.arm.lengths_m)

@@ -1,16 +1,18 @@
-"""Compiled parts of the CDSM plant step (numba); the rigid-body dynamics between them are Pinocchio's.
+"""The compiled CDSM plant (numba): every plant step of one control tick in one call.
 
 `cable_forces`: cable geometry and capstan ratios (routing_kernel), input tensions from the lumped
 input-side elasticity, and the generalised joint force J tau0 + external - F q_dot.
-`euler_update`: the slider dynamics and the semi-implicit Euler update, given the joint
-accelerations Pinocchio's `aba` computed for that force.
+`forward_dynamics` (model/cdsm/rigid_body.py): the joint accelerations from the rigid-body terms
+identified from Pinocchio when the plant was built (and checked there against its aba).
+`euler_update`: the slider dynamics and the semi-implicit Euler update.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from cdm_console.jit import njit
+from cdm_console.model.cdsm.rigid_body import forward_dynamics
 from cdm_console.model.cdsm.routing_kernel import evaluate_routing
 
 
@@ -43,3 +45,16 @@ def euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slide
     for i in range(x.shape[0]):
         xd[i] += dt * (slider_force[i] - tension[i] - slider_damping * xd[i]) / slider_mass
         x[i] += dt * xd[i]
+
+
+@njit(cache=True)
+def advance(q, v, x, xd, steps, dt, slider_force, external_torque, friction, lengths, bodies, local, entry, mu,
+            v_sat, free_length, stiffness, damping, pi_rb, slider_mass, slider_damping):  # pragma: no cover
+    """`steps` plant steps of `dt` in place under constant slider forces; the last step's input tensions."""
+    tension = np.zeros(x.shape[0])
+    for _ in range(steps):
+        tension, force = cable_forces(q, v, x, xd, external_torque, friction, lengths, bodies, local, entry, mu,
+                                      v_sat, free_length, stiffness, damping)
+        acc = forward_dynamics(lengths, pi_rb, q, v, force)
+        euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slider_damping)
+    return tension
