@@ -16,6 +16,7 @@ import pinocchio as pin
 
 from cdm_console.jit import njit
 from cdm_console.model.cdsm.regressor import N_PARAMS, regressor
+from cdm_console.sim.matvec import matvec
 
 SAMPLES = 40
 """States sampled for the fit (3 equations each, 12 unknowns) and as many others for the check."""
@@ -60,12 +61,12 @@ def _compare(identified: np.ndarray, live: np.ndarray, what: str, q: np.ndarray)
 def mass_matrix(lengths_m, pi_rb, q):  # pragma: no cover - compiled
     """M(q): column i is Phi(q, 0, 0, e_i) pi_rb less the gravity Phi(q, 0, 0, 0) pi_rb."""
     zero = np.zeros(3)
-    gravity = regressor(lengths_m, q, zero, zero, zero) @ pi_rb
+    gravity = matvec(regressor(lengths_m, q, zero, zero, zero), pi_rb)
     mass = np.empty((3, 3))
     for i in range(3):
         unit = np.zeros(3)
         unit[i] = 1.0
-        mass[:, i] = regressor(lengths_m, q, zero, zero, unit) @ pi_rb - gravity
+        mass[:, i] = matvec(regressor(lengths_m, q, zero, zero, unit), pi_rb) - gravity
     return mass
 
 
@@ -73,7 +74,7 @@ def mass_matrix(lengths_m, pi_rb, q):  # pragma: no cover - compiled
 def forward_dynamics(lengths_m, pi_rb, q, v, tau):  # pragma: no cover - compiled
     """a with M(q) a + C(q, v) v + g(q) = tau, by Cholesky (M is symmetric positive definite)."""
     zero = np.zeros(3)
-    rhs = tau - regressor(lengths_m, q, v, v, zero) @ pi_rb
+    rhs = tau - matvec(regressor(lengths_m, q, v, v, zero), pi_rb)
     m = mass_matrix(lengths_m, pi_rb, q)
     n = 3
     low = np.zeros((n, n))

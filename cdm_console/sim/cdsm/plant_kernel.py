@@ -14,6 +14,7 @@ import numpy as np
 from cdm_console.jit import njit
 from cdm_console.model.cdsm.rigid_body import forward_dynamics
 from cdm_console.model.cdsm.routing_kernel import evaluate_routing
+from cdm_console.sim.matvec import matvec
 
 
 @njit(cache=True)
@@ -33,7 +34,7 @@ def cable_forces(q, v, x, xd, external_torque, friction, lengths, bodies, local,
     routed = evaluate_routing(q, v, lengths, bodies, local, entry, mu, v_sat, False)
     cable_len, cable_rate, jac = routed[5], routed[6], routed[8]
     tension = input_tensions(cable_len + x - free_length, cable_rate + xd, stiffness, damping)
-    return tension, jac @ tension + external_torque - friction * v
+    return tension, matvec(jac, tension) + external_torque - friction * v
 
 
 @njit(cache=True)

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from cdm_console.jit import njit
+from cdm_console.sim.matvec import matvec
 
 
 @njit(cache=True)
@@ -74,19 +75,8 @@ def apply_update(out: np.ndarray, dv: np.ndarray, update: np.ndarray, state: np.
     y[: 2 * n] = out[: 2 * n]
     y[2 * n : 3 * n] = state[3 * n :]
     y[3 * n :] = dv
-    step = _matvec(update, y)
+    step = matvec(update, y)
     for i in range(4 * n):
         state[i] += step[i]
     for i in range(n):
         accel[i] = dv[i] / h
-
-
-@njit(cache=True)
-def _matvec(matrix: np.ndarray, vector: np.ndarray) -> np.ndarray:
-    result = np.zeros(matrix.shape[0])
-    for i in range(matrix.shape[0]):
-        total = 0.0
-        for j in range(matrix.shape[1]):
-            total += matrix[i, j] * vector[j]
-        result[i] = total
-    return result
