@@ -7,8 +7,8 @@ import pinocchio as pin
 import pytest
 
 from cdm_console.model.cdsm.dynamics import build_model
-from cdm_console.model.cdsm.regressor import regressor
-from cdm_console.model.cdsm.rigid_body import IdentificationError, forward_dynamics, identify, mass_matrix
+from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, regressor
+from cdm_console.model.planar_rigid_body import IdentificationError, forward_dynamics, identify, mass_matrix
 
 
 @pytest.fixture(scope="module")
@@ -55,21 +55,22 @@ def test_pi_holds_table_2_in_the_papers_order(desc) -> None:
 def test_rigid_body_terms_identified_from_pinocchio_reproduce_crba_and_aba(desc, model) -> None:
     """The compiled plant's M(q) and forward dynamics, fitted to rnea at build time, on fresh states."""
     lengths = np.array(desc.arm.lengths_m)
-    pi_rb = identify(model, lengths)
+    pi_rb = identify(model, lengths, GRAVITY_M_S2)
     data, rng = model.createData(), np.random.default_rng(11)
     for _ in range(30):
         q, v, tau = rng.normal(size=(3, 3)) * (2.0, 2.0, 40.0)
         mass = pin.crba(model, data, q)
-        assert np.allclose(mass_matrix(lengths, pi_rb, q), np.triu(mass) + np.triu(mass, 1).T, rtol=0, atol=1e-12)
-        assert np.allclose(forward_dynamics(lengths, pi_rb, q, v, tau), pin.aba(model, data, q, v, tau),
+        assert np.allclose(mass_matrix(lengths, GRAVITY_M_S2, pi_rb, q), np.triu(mass) + np.triu(mass, 1).T,
+                           rtol=0, atol=1e-12)
+        assert np.allclose(forward_dynamics(lengths, GRAVITY_M_S2, pi_rb, q, v, tau), pin.aba(model, data, q, v, tau),
                            rtol=1e-11, atol=1e-11)
 
 
 def test_a_model_the_planar_regressor_cannot_express_is_refused(desc, model) -> None:
     tilted = model.copy()
     tilted.jointPlacements[2] = pin.SE3(pin.utils.rpyToMatrix(0.3, 0.0, 0.0), tilted.jointPlacements[2].translation)
-    with pytest.raises(IdentificationError, match="not a planar 3-link arm"):
-        identify(tilted, np.array(desc.arm.lengths_m))
+    with pytest.raises(IdentificationError, match="not a planar chain"):
+        identify(tilted, np.array(desc.arm.lengths_m), GRAVITY_M_S2)
 
 
 def test_a_plant_step_takes_its_acceleration_from_pinocchio_aba(desc) -> None:

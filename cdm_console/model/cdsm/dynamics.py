@@ -1,7 +1,7 @@
 """Rigid-body dynamics of the arm with Pinocchio, built from the URDF the robot file names.
 
 The plant integrates the rigid-body terms identified from this model's rnea and checked against
-its aba (rigid_body.py); the controllers never see it (they use the paper's regressor with their
+its aba (model/planar_rigid_body.py); the controllers never see it (they use the paper's regressor with their
 own estimate of pi). The URDF is generated from the
 robot file (urdf.py); `build_model` refuses one whose links disagree with the file.
 """

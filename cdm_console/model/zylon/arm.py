@@ -1,7 +1,9 @@
 """The rigid six-module arm in Pinocchio: M(q), C(q,q̇)q̇ + g(q), g(q), U_g(q) and the bound α of (7).
 
 Sign conventions are the paper's (5)-(6): M q̈ + C q̇ + g = τ with g = ∂U_g/∂q, which is exactly
-Pinocchio's `rnea(q, 0, 0)` and `computePotentialEnergy`.
+Pinocchio's `rnea(q, 0, 0)` and `computePotentialEnergy`. The plant's integrator takes M and
+C q̇ + g from `rigid_body`, the planar-chain parameters identified from this model's rnea when the
+arm is built and checked there against its crba and aba (model/planar_rigid_body.py).
 """
 
 from __future__ import annotations
@@ -9,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from cdm_console.model.planar_rigid_body import identify
 from cdm_console.model.zylon.description import ArmGeometry
 from cdm_console.model.zylon.urdf import TIP_FRAME, build_urdf
 
@@ -22,6 +25,12 @@ class RigidArm:
         self.model.gravity = pin.Motion(np.array([0.0, 0.0, -geo.gravity_m_s2, 0.0, 0.0, 0.0]))
         self.data = self.model.createData()
         self._tip_id = self.model.getFrameId(TIP_FRAME)
+        self.lengths_m = np.asarray(geo.link_length_m, dtype=float)
+        # every joint turns about the world's +y: a positive angle lowers the link, so the plane's y
+        # is the world's down and gravity points along the plane's +y
+        self.plane_gravity_m_s2 = -geo.gravity_m_s2
+        self.rigid_body = identify(self.model, self.lengths_m, self.plane_gravity_m_s2)
+        """pi of the planar chain (model/planar_rigid_body.py), identified from this model and checked."""
 
     @property
     def n(self) -> int:

@@ -6,7 +6,7 @@ cell lumped): input tension tau0 = max(0, k*delta + c*delta_dot), delta = l(q) +
 Segment tensions follow by capstan friction (routing.py), the generalised joint force is
 J tau0 + external - F q_dot, and the joint accelerations are those of the model built from the URDF
 with Pinocchio: its rigid-body terms are identified from Pinocchio's rnea when the plant is built and
-checked there against its crba and aba (model/cdsm/rigid_body.py), then evaluated compiled at every
+checked there against its crba and aba (model/planar_rigid_body.py), then evaluated compiled at every
 plant step (the plant's pi is the truth; the controllers keep their own estimate). Each slider
 obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot + C_T x_dot), read
 with x positive where the cable is reeled in (the paper's minus sign is its direction
@@ -23,8 +23,9 @@ import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
 from cdm_console.model.cdsm.dynamics import build_model, link_parameters
-from cdm_console.model.cdsm.rigid_body import identify
+from cdm_console.model.cdsm.regressor import GRAVITY_M_S2
 from cdm_console.model.cdsm.routing import CableRouting, CableState
+from cdm_console.model.planar_rigid_body import identify
 from cdm_console.sim.cdsm.plant_kernel import advance
 
 
@@ -49,7 +50,7 @@ class CdsmPlant:
         self.data = self.model.createData()
         self.friction = joint_friction
         self.lengths = np.array(desc.arm.lengths_m)
-        self.rigid_body = identify(self.model, self.lengths)
+        self.rigid_body = identify(self.model, self.lengths, GRAVITY_M_S2)
         self.k = cable_stiffness
         self.c = desc.cable_damping
         self.dt = plant_step_s
@@ -86,7 +87,7 @@ class CdsmPlant:
         s, r = self.state, self.routing
         tension = advance(s.q, s.v, s.x, s.xd, steps, dt, motor_torque / self.lead, self.external_torque,
                           self.friction, self.lengths, r.bodies, r.local_m, r.entry_dirs, float(r.mu),
-                          float(r.v_sat_m_s), self.free_length, self.k, self.c, self.rigid_body, self.mass,
-                          self.damping)
+                          float(r.v_sat_m_s), self.free_length, self.k, self.c, GRAVITY_M_S2, self.rigid_body,
+                          self.mass, self.damping)
         self.tension = tension
         self.cables = r.evaluate(s.q, s.v, self.desc.arm.lengths_m)

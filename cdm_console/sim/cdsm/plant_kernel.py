@@ -2,7 +2,7 @@
 
 `cable_forces`: cable geometry and capstan ratios (routing_kernel), input tensions from the lumped
 input-side elasticity, and the generalised joint force J tau0 + external - F q_dot.
-`forward_dynamics` (model/cdsm/rigid_body.py): the joint accelerations from the rigid-body terms
+`forward_dynamics` (model/planar_rigid_body.py): the joint accelerations from the rigid-body terms
 identified from Pinocchio when the plant was built (and checked there against its aba).
 `euler_update`: the slider dynamics and the semi-implicit Euler update.
 """
@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from cdm_console.jit import njit
-from cdm_console.model.cdsm.rigid_body import forward_dynamics
 from cdm_console.model.cdsm.routing_kernel import evaluate_routing
-from cdm_console.sim.matvec import matvec
+from cdm_console.model.planar_rigid_body import forward_dynamics
+from cdm_console.sim.small_linalg import matvec
 
 
 @njit(cache=True)
@@ -50,12 +50,12 @@ def euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slide
 
 @njit(cache=True)
 def advance(q, v, x, xd, steps, dt, slider_force, external_torque, friction, lengths, bodies, local, entry, mu,
-            v_sat, free_length, stiffness, damping, pi_rb, slider_mass, slider_damping):  # pragma: no cover
+            v_sat, free_length, stiffness, damping, gravity, pi_rb, slider_mass, slider_damping):  # pragma: no cover
     """`steps` plant steps of `dt` in place under constant slider forces; the last step's input tensions."""
     tension = np.zeros(x.shape[0])
     for _ in range(steps):
         tension, force = cable_forces(q, v, x, xd, external_torque, friction, lengths, bodies, local, entry, mu,
                                       v_sat, free_length, stiffness, damping)
-        acc = forward_dynamics(lengths, pi_rb, q, v, force)
+        acc = forward_dynamics(lengths, gravity, pi_rb, q, v, force)
         euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slider_damping)
     return tension

@@ -116,24 +116,28 @@ class ClosedLoopIntegrator:
         self.advance(x, 1)
 
     def advance(self, x: PlantState, steps: int) -> None:
-        """`steps` steps of `dt_s`, in place: compiled arithmetic around live Pinocchio (`step_kernel`)."""
-        n, h, arm = self.arm.n, self.dt_s, self.arm
+        """`steps` steps of `dt_s`, in place, compiled (`step_kernel`); in sampled sensing one call per step."""
+        n, h = self.arm.n, self.dt_s
         state = np.concatenate((x.sigma1, x.sigma2, x.q, x.v))
         a, b, update, shift, external = self._a, self._b, self._update, self._m_shift, self.external_torque_nm
         accel, sensors = self._accel, self.sensors
         out, v_mid = np.empty(4 * n), np.empty(n)
-        q_mid = out[3 * n :]
-        for _ in range(steps):
+        terms = (self.arm.lengths_m, self.arm.plane_gravity_m_s2, self.arm.rigid_body)
+        left = steps
+        while left > 0:
+            chunk = left
             if sensors is not None:
                 y = self.last_measurement = sensors.read(state)
                 self.last_command = u = self._law.command(y[:n], y[n : 2 * n], y[2 * n : 3 * n], y[3 * n :])
                 b = self._b_per_u * np.tile(u, 4)
-            step_kernel.predict(a, b, state, out, v_mid, accel, h)
-            mass = arm.mass_matrix(q_mid)
-            effects = arm.nonlinear_effects(q_mid, v_mid)
-            if not step_kernel.correct(mass, shift, effects, external, out, update, state, accel, h):
-                # gains outside (46) can make the shifted matrix indefinite
+                chunk = 1
+            done = step_kernel.advance(a, b, state, out, v_mid, accel, shift, external, update, h, *terms, chunk)
+            left -= done
+            if done < chunk:
+                # gains outside (46) can make the shifted matrix indefinite: that step by a general solve
+                mass, effects = step_kernel.midpoint_terms(out, v_mid, *terms)
                 rhs = out[2 * n : 3 * n] - h * (effects - external)
                 step_kernel.apply_update(out, np.linalg.solve(mass + shift, rhs), update, state, accel, h)
+                left -= 1
         self._accel = accel
         x.sigma1[:], x.sigma2[:], x.q[:], x.v[:] = state[:n], state[n : 2 * n], state[2 * n : 3 * n], state[3 * n :]

@@ -182,9 +182,9 @@ class ZylonSimulation:
 
     def _check_health(self) -> None:
         error = self.target.q - self.x.q
-        if not (np.all(np.isfinite(self.x.q)) and np.all(np.isfinite(self.x.sigma1))):
+        if not (np.isfinite(self.x.q).all() and np.isfinite(self.x.sigma1).all()):
             self._diverged("state is not finite")
-        elif np.max(np.abs(error)) > DIVERGED_RAD:
+        elif np.abs(error).max() > DIVERGED_RAD:
             self._diverged(f"joint error {np.max(np.abs(error)):.3g} rad exceeds {DIVERGED_RAD:.3g} rad")
 
     def _diverged(self, reason: str) -> None:

@@ -1,19 +1,19 @@
-"""The arithmetic of one `ClosedLoopIntegrator` step, compiled; Pinocchio's M and C q̇ + g stay live.
+"""The `ClosedLoopIntegrator` steps, compiled: many steps in one call.
 
-A step is `predict` (the eliminated linear part and the midpoint), Pinocchio's crba and
-nonLinearEffects at that midpoint (called from Python), then `correct` (the 6×6 momentum solve by
-Cholesky and the state update). Splitting around Pinocchio keeps the rigid-body terms live while
-the dozen small numpy operations per step become two compiled calls.
+A step is `predict` (the eliminated linear part and the midpoint), M and C q̇ + g at that midpoint
+from the rigid-body parameters identified from Pinocchio when the arm was built (checked there
+against its crba and aba, model/planar_rigid_body.py), then `correct` (the 6×6 momentum solve by
+Cholesky and the state update). `advance` runs them for many steps and stops early, leaving the
+step's prediction in place, when the shifted mass matrix is not positive definite.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from cdm_console.jit import njit
-from cdm_console.sim.matvec import matvec
+from cdm_console.model.planar_rigid_body import mass_matrix, nonlinear_effects
+from cdm_console.sim.small_linalg import cholesky_solve, matvec
 
 
 @njit(cache=True)
@@ -41,28 +41,9 @@ def correct(mass: np.ndarray, shift: np.ndarray, effects: np.ndarray, external: 
     rhs = np.empty(n)
     for i in range(n):
         rhs[i] = out[2 * n + i] - h * (effects[i] - external[i])
-    for j in range(n):  # Cholesky, M = L L^T, in place in the lower triangle
-        diagonal = lower[j, j]
-        for k in range(j):
-            diagonal -= lower[j, k] * lower[j, k]
-        if diagonal <= 0.0:
-            return False
-        lower[j, j] = math.sqrt(diagonal)
-        for i in range(j + 1, n):
-            value = lower[i, j]
-            for k in range(j):
-                value -= lower[i, k] * lower[j, k]
-            lower[i, j] = value / lower[j, j]
-    dv = rhs
-    for i in range(n):
-        for k in range(i):
-            dv[i] -= lower[i, k] * dv[k]
-        dv[i] /= lower[i, i]
-    for i in range(n - 1, -1, -1):
-        for k in range(i + 1, n):
-            dv[i] -= lower[k, i] * dv[k]
-        dv[i] /= lower[i, i]
-    apply_update(out, dv, update, state, accel, h)
+    if not cholesky_solve(lower, rhs):
+        return False
+    apply_update(out, rhs, update, state, accel, h)
     return True
 
 
@@ -80,3 +61,25 @@ def apply_update(out: np.ndarray, dv: np.ndarray, update: np.ndarray, state: np.
         state[i] += step[i]
     for i in range(n):
         accel[i] = dv[i] / h
+
+
+@njit(cache=True)
+def advance(a: np.ndarray, b: np.ndarray, state: np.ndarray, out: np.ndarray, v_mid: np.ndarray, accel: np.ndarray,
+            shift: np.ndarray, external: np.ndarray, update: np.ndarray, h: float, lengths: np.ndarray,
+            gravity: float, pi: np.ndarray, steps: int) -> int:
+    """Up to `steps` steps in place; the number done (fewer when `correct` refused one: its
+    prediction is left in out and v_mid, M and C q̇ + g are `midpoint_terms` of it)."""
+    for done in range(steps):
+        predict(a, b, state, out, v_mid, accel, h)
+        mass, effects = midpoint_terms(out, v_mid, lengths, gravity, pi)
+        if not correct(mass, shift, effects, external, out, update, state, accel, h):
+            return done
+    return steps
+
+
+@njit(cache=True)
+def midpoint_terms(out: np.ndarray, v_mid: np.ndarray, lengths: np.ndarray, gravity: float,
+                   pi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """M and C q̇ + g at the predicted midpoint (q_mid is the last block of out)."""
+    q_mid = out[3 * v_mid.shape[0]:].copy()
+    return mass_matrix(lengths, gravity, pi, q_mid), nonlinear_effects(lengths, gravity, pi, q_mid, v_mid)
