@@ -12,13 +12,15 @@ import importlib
 from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cache
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from cdm_console import plugins
 from cdm_console.params import Param
 from cdm_console.plugins import ControllerPlugin
 from cdm_console.resources import ROBOTS_DIR
-from cdm_console.sim.simulation import Simulation
+
+if TYPE_CHECKING:  # numpy and the simulation types load with a kit, not with the command line
+    from cdm_console.sim.simulation import Simulation
 
 __all__ = ["ROBOTS_DIR", "RobotKit", "check_plugins", "controller_plugins", "get_kit", "robot_choices",
            "robot_names"]

@@ -85,6 +85,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(f"\n{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x RT':>8s} "
           f"{'CPU s':>7s} {'x RT CPU':>9s}")
     exp1_loop: tuple[float, float, float] | None = None
+    loops: dict[str, float] = {}
     for robot in robots:
         kit = get_kit(robot)
         controllers = kit.controllers if args.all_controllers else (kit.default_controller,)
@@ -93,10 +94,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 sim_s, wall, cpu = _time_run(kit, experiment, controller)
                 if (robot, experiment, controller) == ("lims_elbow", "exp1", "proposed"):
                     exp1_loop = (sim_s, wall, cpu)
+                if (experiment, controller) == (kit.default_experiment, kit.default_controller):
+                    loops[robot] = sim_s / max(cpu, 1e-9)
                 print(f"{robot:12s} {experiment:14s} {controller:12s} {sim_s:7.1f} {wall:8.3f} "
                       f"{sim_s / max(wall, 1e-9):8.1f} {cpu:7.3f} {sim_s / max(cpu, 1e-9):9.1f}", flush=True)
     if args.loops_only:
         return 0
+    reference = None
     if exp1_loop is not None:
         reference = _process("cdm_console.bench.reference")
         figures = json.loads(reference["stdout"])
@@ -111,10 +115,42 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s}")
     commands = [("cdm-console --help", ["--help"])]
     commands += [(f"cdm-console run --robot {robot} --json", ["run", "--robot", robot, "--json"]) for robot in robots]
+    processes = {}
     for label, argv in commands:
-        result = _process("cdm_console.cli", *argv)
+        processes[argv[-2] if argv[0] == "run" else "help"] = result = _process("cdm_console.cli", *argv)
         failed = "" if result["rc"] == 0 else f"  (exit code {result['rc']})"
         print(f"{label:44s} {result['wall_s']:8.2f} {result['cpu_s']:7.2f} {result['rss_mb']:12.0f}{failed}",
               flush=True)
+    print("\nissue targets (loops by CPU time; whole processes by wall time, which a loaded machine inflates):")
+    for line in target_lines(loops, exp1_loop, reference, processes):
+        print(f"  {line}")
     print(f"\nload average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
     return 0
+
+
+def target_lines(loops: dict[str, float], exp1_loop: tuple[float, float, float] | None,
+                 reference: dict[str, Any] | None, processes: dict[str, dict[str, Any]]) -> list[str]:
+    """One line per speed target that this bench measured: the figure, the target and met / NOT met."""
+    checks: list[tuple[str, float, str, float]] = []  # (what, value, comparison, target)
+    for robot, target in (("lims_elbow", 150.0), ("cdsm_3dof", 40.0)):
+        if robot in loops:
+            checks.append((f"{robot} default run loop, x real time", loops[robot], ">=", target))
+    if exp1_loop is not None and reference is not None:
+        ref = json.loads(reference["stdout"])
+        checks.append(("LIMS Exp 1 loop / reference loop (CPU)", ref["loop_cpu_s"] / exp1_loop[2], ">=", 6.0))
+        if "lims_elbow" in processes:
+            checks.append(("LIMS Exp 1 process wall / reference process wall",
+                           processes["lims_elbow"]["wall_s"] / reference["wall_s"], "<=", 1.0))
+    limits = {"help": ("cdm-console --help wall, s", 0.3), "lims_elbow": ("LIMS Exp 1 process wall, s", 0.5),
+              "zylon_6dof": ("Zylon 450 s process wall, s", 4.0)}
+    for key, (what, target) in limits.items():
+        if key in processes:
+            checks.append((what, processes[key]["wall_s"], "<=", target))
+    for key, result in processes.items():
+        if key != "help":
+            checks.append((f"{key} process peak RSS, MB", result["rss_mb"], "<=", 160.0))
+    lines = []
+    for what, value, comparison, target in checks:
+        met = value >= target if comparison == ">=" else value <= target
+        lines.append(f"{what:52s} {value:8.2f} {comparison} {target:g}: {'met' if met else 'NOT met'}")
+    return lines
