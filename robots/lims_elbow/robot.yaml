@@ -35,7 +35,7 @@ sensors:
 rates:
   joint_loop: {value: 1000, unit: Hz, source: "Sec. IV: joint loop on the PC at about 1000 Hz"}
   drive: {value: 10000, unit: Hz, source: "Sec. IV: Elmo drive, cyclic synchronous position mode at 10 kHz"}
-  plant: {value: 10000, unit: Hz, source: "simulation choice: RK4 at the drive rate; halving it changes Exp 1 MAE by < 2 % (tested)"}
+  plant: {value: 10000, unit: Hz, source: "assumption: a simulation choice, RK4 at the drive rate; halving it changes Exp 1 MAE by < 2 % (tested)"}
 
 nominal:
   inertia_com: {value: 0.1, unit: "kg·m²", source: "Appendix: nominal J_c"}
@@ -89,7 +89,9 @@ experiments:
       mae_deg_window: {proposed: [null, null, 0.112], pid: [null, null, 0.194], kinematics: [null, null, 0.273]}
       tau_hat_min_nm: &table3_min {proposed: [-3.42, -3.49, -3.57], pid: [-3.40, -3.93, -4.65], kinematics: [-3.44, -3.99, -4.58]}
       tau_hat_max_nm: &table3_max {proposed: [-2.47, -2.08, -0.18], pid: [-2.52, -2.09, -0.93], kinematics: [-2.31, -1.84, -0.75]}
-      # Table III read over the steady window the figures show (mae_window_s), beside the whole run:
+      # Table III read over 1.8-6 s (mae_window_s), beside the whole run: the window in which the paper
+      # calls the motion approximately periodic (Table II's last column). Figs. 5-6 span the whole 0-6 s,
+      # whose start from rest (theta_d'(0) != 0) the sim's whole-run range includes:
       tau_hat_min_nm_window: *table3_min
       tau_hat_max_nm_window: *table3_max
   exp3:
@@ -229,13 +231,13 @@ claims:
     where: "Sec. IV Exp 3, Fig. 7b"
     check: "exp3.proposed.tau_hat_span_nm < exp3.pid.tau_hat_span_nm"
   - id: exp3.min_tension.proposed
-    why: "Each 2-deg step saturates sigma (as the paper says: |theta_tilde| > 13.8/A = 1.03 deg), and with k/kbar = 30/46 the cable loop realises 9 N·m; the tensions then reach 24 -+ 9/0.248 N, so one cable slackens (0 N). Both the paper's 11.08 N and the saturation would need the realised torque to stay within about 3.2 N·m of the static 1.5 N·m, i.e. the drive passing at most a third of the 16 ms saturation pulses: the ideal drive's position loop (K1 = 213.3 N·m/rad on J_rho = 1.5e-4 kg·m², about 1200 rad/s) passes them whole. With the rig's non-idealities on (24-bit joint, 42000 counts, 0.01 N, Coulomb 0.1 / 0.05 N·m, 2 ms delay) the minimum is still 0 N. The drive's real bandwidth (the paper's Exp 4 remark) is not modelled."
+    why: "Holding 0.7 kg at 0-6 deg takes tau_hat = -3.15 N·m, which leaves the slack-side cable at F_p - |tau|/(2 n d) = 24 - 3.15/0.248 = 11.3 N: the paper's 11.08 N is that static tension minus 0.2 N, i.e. a realised torque at most 0.06 N·m beyond the static one on the slackening side during the steps. Saturation means sigma = -+13.8 N·m, which the cable loop realises as k/kbar 13.8 = 9 N·m: q_d jumps by up to (13.8 + 3.15)/(2 kbar rho n d) = 5.0 deg of drum and the drive follows within about 5 ms (its slow pole K1/K2 = 201 rad/s) against 16 ms of saturation per step, so a cable slackens (0 N). Step shape (each 2-deg step blended by a cosine over a rise time): rise 0 / 0.02 / 0.05 / 0.07 / 0.085 / 0.1 / 0.15 / 0.2 / 0.3 s gives sigma saturated 99 / 116 / 52 / 0 / 0 / 0 / 0 / 0 / 0 ms and a minimum tension after the first step of 0 / 0 / 0 / 0 / 2.5 / 4.7 / 8.4 / 9.7 / 10.5 N: steps fast enough to saturate sigma slacken a cable, steps slow enough to keep 11 N do not saturate it (max |tau_R| 4.8 N·m at 0.3 s). The 25 ms q_d' filter (0 / 25 / 100 ms) and the differentiator (L = 5000 / 50000) leave 0 N: they shape the velocity feed-forward, not the set-point jump. A slower drive (K1 = 13.3 instead of 213.3, see exp4.q_tilde.3nm) also leaves 0 N. So no step shape, filter or drive bandwidth gives both the saturation and 11.08 N. (The run also starts with the 0.7 kg released at t = 0: 6.9 N at 0.03 s, under any reference.)"
     claim: "minimum cable tension 11.08 N with the proposed controller (above F_0)"
     where: "Sec. IV Exp 3"
     value: "exp3.proposed.min_tension_n"
     check: "value >= 10"
   - id: exp3.min_tension.pid
-    why: "PID's 2-deg steps realise up to |tau_hat| = 11.4 N·m (its torque is not bounded), so a cable slackens (0 N) as for the proposed controller; the paper's 9.08 N again implies a drive that does not pass the step's torque pulse (see exp3.min_tension.proposed). With both at 0 N the sim cannot order them."
+    why: "PID's 9.08 N is the static 11.3 N (see exp3.min_tension.proposed) minus 2.2 N, a realised torque 0.55 N·m beyond the static one; an ideal 2-deg step asks PID for Kp 2 deg = 33 N·m and it realises up to |tau_hat| = 11.4 N·m, slackening a cable (0 N). Blending the steps over 0.2 / 0.3 s keeps PID at 9.5 / 10.5 N, close to the paper, but such steps do not saturate the proposed controller's sigma (max |tau_R| 5.4 / 4.8 N·m). The paper's pair (11.08 N for the proposed controller with sigma saturated, 9.08 N for PID) has no step shape in the sim; with both at 0 N the sim cannot order them."
     claim: "minimum cable tension 9.08 N with PID (below F_0 = 10 N)"
     where: "Sec. IV Exp 3"
     value: "exp3.pid.min_tension_n"
@@ -263,17 +265,17 @@ claims:
   - id: exp4.slightly_out.3nm.rig
     claim: "with the rig's non-idealities on, tau_hat at tau_m = 3 N·m goes slightly out of bounds, and stays within at 5 N·m"
     where: "Sec. IV Exp 4, Fig. 9a (non-idealities: Sec. IV's sensors, with assumed friction and a 2 ms delay)"
-    value: "exp4[tau_m=3, joint_encoder_bits=24, motor_encoder_counts=42000, tension_resolution_n=0.01, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_max_nm"
-    check: "0 < value < 0.3 and exp4[tau_m=5, joint_encoder_bits=24, motor_encoder_counts=42000, tension_resolution_n=0.01, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_s == 0"
+    value: "exp4[tau_m=3, joint_encoder_bits=@sensors.joint_encoder_bits, motor_encoder_counts=@sensors.motor_encoder_counts, tension_resolution_n=@sensors.tension_resolution, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_max_nm"
+    check: "0 < value < 0.3 and exp4[tau_m=5, joint_encoder_bits=@sensors.joint_encoder_bits, motor_encoder_counts=@sensors.motor_encoder_counts, tension_resolution_n=@sensors.tension_resolution, joint_coulomb_nm=0.1, motor_coulomb_nm=0.05, drive_delay_ms=2].proposed.tau_exceed_s == 0"
   - id: exp4.q_tilde.3nm
-    why: "The drive's position loop (K1 = 213.3 N·m/rad, K2 = 1.06 on the drum's 1.5e-4 kg·m², about 1200 rad/s) follows the set-point within 0.26 deg (0.27 deg with the rig's non-idealities). The paper's 1 deg, 'explained by the limited motor position bandwidth', means the real drive's bandwidth is several times lower (current and voltage limits of the RE35 drive), which the sim does not model; 1.8 N·m by (14a) would then break the bound more clearly than the 0.003 N·m the sim gets."
+    why: "The paper's K1 = 213.3 N·m/rad and K2 = 1.06 on the drum's J_rho = 1.5e-4 kg·m² give a drive whose slow pole is K1/K2 = 201 rad/s: |q_tilde| peaks at 0.27 deg (at the start; 0.23 deg after 1.5 s; 0.27 deg with the rig's non-idealities). Taking a lower drive bandwidth as the paper's explanation suggests (non-idealities on, K1 lowered as a stand-in for the real drive's limits): K1 = 53.3 (50 rad/s) gives 0.40 deg and tau_hat out by 0.064 N·m at tau_m = 3, within at 5; K1 = 13.3 (12.5 rad/s) gives 1.10 deg (the paper's 'about 1 degree') and tau_hat out by 0.52 N·m for 1.2 s at 3 N·m, within at 5 N·m, the picture of Fig. 9, but the same drive makes Exp 1 (0.7 kg) miss by 4.4 deg MAE against Table I's 0.012 deg and still slackens the cables in Exp 3. Raising K2 instead is unstable at the 10 kHz drive rate (K2 = 4.24: K2 T / J_rho = 2.8 > 2). No drive bandwidth consistent with Table I gives 1 deg; the default keeps the paper's gains."
     claim: "the motor position error |q_tilde| reaches about 1 degree at tau_m = 3 N·m"
     where: "Sec. IV Exp 4, Fig. 8b"
     value: "exp4[tau_m=3].proposed.q_tilde_max_deg"
     paper: 1.0
     check: "0.5 <= value <= 2"
   - id: exp5.stick_held
-    why: "With the paper's k = 30 N/mm, kbar = 46 and tau_m = 5.7 N·m the bound lets the proposed controller press with k/kbar tau_m = 3.72 N·m (measured with the true f_kin and an unbreakable stick; 4.54 N·m with the ideal f_kin, whose error adds 0.8 N·m): 2.43 N·m beyond gravity (g(14.74 deg) = -1.29 N·m), 9 N at the tip (0.27 m from the joint), far above the stick's 1.2-3 N. The stick breaks when tau_hat = -1.29 - 3.0 x 0.27 = -2.10 N·m: the paper's 'held at -2.1 N·m' is exactly the sim's breaking point of a 3 N stick at the tip, so the held state needs the strongest stick touching at the very tip and a realised torque 0.56 of the bound (k = 17 N/mm would give it; the paper says about 30). No contact point on the link and no strength in 1.2-3 N holds the stick under the controller's own bound."
+    why: "Held at the stick, theta_tilde reaches 10 deg (theta_d goes down to 3 deg), so sigma sits at -tau_m = -5.7 N·m and the link presses with the realised torque minus gravity: k/kbar tau_m = 3.72 N·m with the true f_kin known (calibration oracle), 4.54 N·m with the ideal one (its error adds 0.8 N·m), against |g(14.74 deg)| = 1.29 N·m without load. At a contact r from the joint the stick bears (|tau| - |g|)/r: at the tip (r = 0.27 m, the largest lever) 9.0 N (oracle) or 12.0 N (sim 12.1 N held, 13.4 N peak at impact), nearer the joint more (it grows as 1/r); the stick bears 1.2-3 N at its free end. A load lowers the force but raises |g|: at 0.3 kg |g| = 2.09 N·m already, so no load is compatible with the paper's held tau_hat of -2.1 N·m; even then 0.6 kg (oracle) or 0.95 kg (none) still break a 3 N stick at impact. The stick at 8 deg (the contact window 12-15 s read literally) gives 12.2 N. The held -2.1 N·m is exactly the sim's breaking point of a 3 N stick at the tip (-1.29 - 3 x 0.27); holding there needs the realised torque to be 0.37 of tau_m (k = 17 N/mm, not 'about 30') or a standing motor error of 0.73 deg (K1 q_tilde = 2.7 N·m at the drum, 9 x its static cable load of 0.29 N·m; in a static hold (14b) drives q_tilde to 0, sim 0.02 deg). No contact point, strength in 1.2-3 N or load holds the stick under the controller's own bound."
     claim: "the proposed controller stops the link at the stick; the stick holds"
     where: "Sec. IV Exp 5, Figs. 10a, 11a"
     value: "exp5.proposed.stick_peak_force_n"
@@ -290,7 +292,7 @@ claims:
     paper: -2.1
     check: "abs(value - paper) <= 0.2"
   - id: exp5.tau_hat.pid
-    why: "In the sim PID breaks the stick at tau_hat = -2.10 N·m (3 N at 0.27 m beyond g = -1.29 N·m), after which the link moves on freely and tau_hat never reaches -2.5 N·m. The paper's -2.5 N·m before the break means its stick bore (2.5 - 1.29)/0.27 = 4.5 N at the tip, above the stated 1.2-3 N, or was touched nearer the joint."
+    why: "In the sim PID breaks the stick at tau_hat = -2.10 N·m (3 N at the tip, 0.27 m, beyond g = -1.29 N·m), after which the link moves on freely and tau_hat never reaches -2.5 N·m. The paper's -2.5 N·m before the break means its stick bore (2.5 - 1.29)/0.27 = 4.5 N at the tip, above the stated 1.2-3 N; a contact nearer the joint needs more (4.5 N x 0.27/r), and a load that lowers the force contradicts the proposed controller's held -2.1 N·m (see exp5.stick_held)."
     claim: "with PID tau_hat quickly goes to -2.5 N·m, beyond the proposed controller's"
     where: "Sec. IV Exp 5, Fig. 10b"
     value: "exp5.pid.tau_hat_min_nm"
