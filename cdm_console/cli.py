@@ -77,6 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="only the experiments' loops (no yardstick, no whole-process runs)")
     bench.add_argument("--study", action="store_true",
                        help="runs/s of a 100-run LIMS Exp 1 study grid on 1 and 2 Dask workers instead")
+    bench.add_argument("--console", action="store_true",
+                       help="the console server's CPU and update rates with one headless Chromium tab instead")
+    bench.add_argument("--seconds", type=float, default=20.0, help="with --console: seconds measured (default 20)")
     bench.set_defaults(func=cmd_bench)
 
     for module in PLUGIN_COMMANDS:
@@ -210,6 +213,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
         bench_study()
         return 0
+    if args.console:
+        from cdm_console.bench.console import bench_console
+
+        return bench_console(args.seconds)
     from cdm_console.bench.command import cmd_bench as bench
 
     return bench(args)

@@ -146,6 +146,8 @@ def target_lines(loops: dict[str, float], exp1_loop: tuple[float, float, float] 
     for key, (what, target) in limits.items():
         if key in processes:
             checks.append((what, processes[key]["wall_s"], "<=", target))
+            checks.append((what.replace("wall", "CPU") + " (idle-machine wall >= this)", processes[key]["cpu_s"], "<=",
+                           target))
     for key, result in processes.items():
         if key != "help":
             checks.append((f"{key} process peak RSS, MB", result["rss_mb"], "<=", 160.0))

@@ -36,6 +36,11 @@ class Recorder:
         block = self._data[start : self.length]
         return {name: block[:, i].copy() for i, name in enumerate(self.columns)}
 
+    def views(self) -> dict[str, np.ndarray]:
+        """Every column, all rows, as views (no copy: read them before the next append)."""
+        block = self._data[: self.length]
+        return {name: block[:, i] for i, name in enumerate(self.columns)}
+
     def column(self, name: str) -> np.ndarray:
         """One column, all rows (a view: do not keep it across appends)."""
         return self._data[: self.length, self.index[name]]

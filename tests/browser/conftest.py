@@ -13,16 +13,10 @@ from pathlib import Path
 import pytest
 from playwright.sync_api import Browser, Page
 
+from cdm_console.bench.console import CHROMIUM, CHROMIUM_ARGS, VIEWPORT
 from cdm_console.console.app import ConsoleApp
 
 from .operator import open_console
-
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-]
-VIEWPORT = {"width": 1280, "height": 760}
 
 
 @pytest.fixture(scope="module")

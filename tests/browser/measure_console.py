@@ -12,12 +12,11 @@ from Python (as a browser message arrives) and from a key press on the τ_m slid
 from __future__ import annotations
 
 import argparse
-import resource
 import statistics
 import time
 
+from cdm_console.bench.console import CHROMIUM, CHROMIUM_ARGS, VIEWPORT, sample
 from cdm_console.console.app import ConsoleApp
-from tests.browser.conftest import CHROMIUM, CHROMIUM_ARGS, VIEWPORT
 from tests.browser.operator import open_console, open_tab, slider
 
 COUNT_UPDATES = """() => {
@@ -39,29 +38,6 @@ COUNT_UPDATES = """() => {
   };
   requestAnimationFrame(frame);
 }"""
-
-
-def cpu_seconds() -> float:
-    """CPU time of this process (the server: sim thread, render loop, websocket), all threads."""
-    usage = resource.getrusage(resource.RUSAGE_SELF)
-    return usage.ru_utime + usage.ru_stime
-
-
-def sample(app: ConsoleApp, seconds: float) -> dict[str, float]:
-    """Rates and CPU over `seconds` of a running console."""
-    scene0, plot0 = app.scene.frames_drawn if app.scene else 0, app.charts.updates
-    cpu0, wall0, ticks0 = cpu_seconds(), time.perf_counter(), app.runtime.status().ticks
-    time.sleep(seconds)
-    wall = time.perf_counter() - wall0
-    status = app.runtime.status()
-    assert app.runtime.sim is not None
-    return {
-        "scene_hz": ((app.scene.frames_drawn if app.scene else 0) - scene0) / wall,
-        "plot_hz": (app.charts.updates - plot0) / wall,
-        "server_cpu_pct": 100.0 * (cpu_seconds() - cpu0) / wall,
-        "achieved_speed": (status.ticks - ticks0) * app.runtime.sim.control_dt / wall,  # loops included
-        "tick_us": status.tick_cost_us,
-    }
 
 
 def latency_from_python(app: ConsoleApp, repeats: int = 20) -> list[float]:

@@ -10,23 +10,9 @@ from collections.abc import Callable
 import numpy as np
 import viser
 from PIL import Image
-from playwright.sync_api import Browser, Locator, Page
+from playwright.sync_api import Locator, Page
 
 from cdm_console.console.app import ConsoleApp
-
-
-def open_console(browser: Browser, app: ConsoleApp, viewport: dict[str, int]) -> Page:
-    """A new tab on the console, once its 3D view is up and the server knows the tab."""
-    before = set(app.server.get_clients()) if app.server else set()
-    page = browser.new_page(viewport=viewport)
-    page.goto(app.url)
-    page.wait_for_selector("canvas[data-engine]", timeout=60_000)
-    page.get_by_role("tab", name="Run").wait_for(timeout=30_000)
-    deadline = time.monotonic() + 30
-    while app.server is not None and not set(app.server.get_clients()) - before:
-        assert time.monotonic() < deadline, "the page never connected"
-        time.sleep(0.05)
-    return page
 
 
 def clear_notifications(page: Page) -> None:

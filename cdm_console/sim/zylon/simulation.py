@@ -245,7 +245,7 @@ class ZylonSimulation:
     def metrics(self) -> dict[str, Any]:
         """The five metrics of the random-steps experiment (see `metrics.step_metrics`)."""
         return step_metrics(
-            self.record(),
+            self.recording.views(),  # views, not copies: a 450 s run's columns are 20 MB
             self.n,
             self.v_start,
             settling_fraction=self.params["settling_fraction"],
