@@ -1,0 +1,41 @@
+"""`cdm-console bench`'s target lines say met / NOT met from the figures it measured; the recorder's views."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from cdm_console.bench.command import target_lines
+from cdm_console.sim.recorder import Recorder
+
+
+def _line(lines: list[str], start: str) -> str:
+    return next(line for line in lines if line.startswith(start))
+
+
+def test_each_target_is_judged_on_its_own_figure() -> None:
+    reference = {"stdout": json.dumps({"loop_cpu_s": 1.8}), "wall_s": 1.0}
+    processes = {"help": {"wall_s": 0.2, "cpu_s": 0.1, "rss_mb": 40.0},
+                 "lims_elbow": {"wall_s": 0.6, "cpu_s": 0.45, "rss_mb": 150.0},
+                 "zylon_6dof": {"wall_s": 4.5, "cpu_s": 3.0, "rss_mb": 170.0}}
+    lines = target_lines({"lims_elbow": 200.0, "cdsm_3dof": 30.0}, (18.0, 0.2, 0.1), reference, processes)
+    assert _line(lines, "lims_elbow default run loop").endswith(": met")
+    assert _line(lines, "cdsm_3dof default run loop").endswith("NOT met")
+    assert _line(lines, "LIMS Exp 1 loop / reference loop").endswith(": met")  # 18x >= 6x
+    assert _line(lines, "cdm-console --help wall").endswith(": met")
+    assert _line(lines, "LIMS Exp 1 process wall, s").endswith("NOT met")
+    assert _line(lines, "LIMS Exp 1 process CPU").endswith(": met")
+    assert _line(lines, "Zylon 450 s process wall").endswith("NOT met")
+    assert _line(lines, "lims_elbow process peak RSS").endswith(": met")
+    assert _line(lines, "zylon_6dof process peak RSS").endswith("NOT met")
+    assert not any(line.startswith("help process peak RSS") for line in lines)
+
+
+def test_recorder_views_are_the_rows_without_a_copy() -> None:
+    recorder = Recorder(("t", "x"), capacity=2)
+    for k in range(3):
+        recorder.append([0.1 * k, float(k * k)])
+    views = recorder.views()
+    assert np.array_equal(views["x"], [0.0, 1.0, 4.0]) and np.array_equal(views["t"], recorder.rows()["t"])
+    assert np.shares_memory(views["x"], recorder.data)
