@@ -12,6 +12,7 @@ import viser
 from PIL import Image
 from playwright.sync_api import Locator, Page
 
+from cdm_console.bench.console import open_console as open_console  # re-exported: the tests open tabs with it
 from cdm_console.console.app import ConsoleApp
 
 
