@@ -16,6 +16,7 @@ recompiles them all on their next use (and the run reports the cold cache).
 from __future__ import annotations
 
 import hashlib
+import os
 import sys
 from functools import cache
 from pathlib import Path
@@ -39,7 +40,11 @@ _MARK = b"cdm_console.jit import"
 
 def kernel_sources(package_dir: Path = PACKAGE_DIR) -> list[Path]:
     """The package's modules that compile kernels or laws (they import from this module)."""
-    return sorted(path for path in package_dir.rglob("*.py") if _MARK in path.read_bytes())
+    found = []
+    for folder, subfolders, files in os.walk(package_dir):
+        subfolders[:] = [name for name in subfolders if name != "__pycache__"]  # numba's cache files live there
+        found += [Path(folder, name) for name in files if name.endswith(".py")]
+    return sorted(path for path in found if _MARK in path.read_bytes())
 
 
 @cache
