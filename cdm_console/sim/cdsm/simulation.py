@@ -90,6 +90,7 @@ class CdsmSimulation:
         reference = JointReference(self.path, desc.arm)
         ticks = np.arange(round(self.duration_s / self.control_dt) + 2) * self.control_dt
         self._ref_table = [Reference(*reference.at(t)) for t in ticks]
+        self._ref_tips = [desc.arm.tip_pose(ref.q) for ref in self._ref_table]
         model = replace(desc.routing, mu=p["capstan_mu"])
         true_routing = perturbed(model, p.si("routing_error"), p["routing_error_seed"])
         self.nominal_routing = replace(model, paid_out=p["capstan_model"] == "paid_out")
@@ -142,7 +143,10 @@ class CdsmSimulation:
         return self.distributor.solve(nominal.jacobian, mu, p["T_min"], p["T_max"]), mu, nominal
 
     def _reference(self, t: float) -> Reference:
-        return self._ref_table[min(round(t / self.control_dt), len(self._ref_table) - 1)]
+        return self._ref_table[self._tick_of(t)]
+
+    def _tick_of(self, t: float) -> int:
+        return min(round(t / self.control_dt), len(self._ref_table) - 1)
 
     def step(self) -> None:
         """One control tick; stops (health.ok = False) if the plant diverges."""
@@ -179,10 +183,11 @@ class CdsmSimulation:
         s, tension = self.plant.state, self.plant.tension
         limit = self.desc.tension_runaway_factor * self.params["T_max"]
         reason = ""
-        if not (np.isfinite(s.q).all() and np.isfinite(s.v).all() and np.isfinite(tension).all()):
+        speed = np.abs(s.v).max()
+        if not (np.isfinite(s.q).all() and np.isfinite(speed) and np.isfinite(tension).all()):
             reason = "state is not finite"
-        elif np.abs(s.v).max() >= 100.0:
-            reason = f"joint speed {np.abs(s.v).max():.0f} rad/s"
+        elif speed >= 100.0:
+            reason = f"joint speed {speed:.0f} rad/s"
         elif tension.max() > limit:
             reason = (f"cable{int(np.argmax(tension)) + 1} tension {tension.max():.0f} N above "
                       f"{self.desc.tension_runaway_factor:g} x T_max = {limit:.0f} N")
@@ -200,8 +205,9 @@ class CdsmSimulation:
 
     def _record(self, mu, tensions_d, tension_m, torque, friction_err, eta_norm, q_m, feasible) -> None:
         s, cables, tension = self.plant.state, self.plant.cables, self.plant.tension
-        q_d = self._reference(self.t).q
-        tip, ref_tip = self.desc.arm.tip_pose(s.q), self.desc.arm.tip_pose(q_d)
+        tick = self._tick_of(self.t)
+        q_d, ref_tip = self._ref_table[tick].q, self._ref_tips[tick]
+        tip = self.desc.arm.tip_pose(s.q)
         segments = np.repeat(tension, 5) * cables.ratios
         high = self.high
         adaptive = isinstance(high, AdaptiveRobust)
