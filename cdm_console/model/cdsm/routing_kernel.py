@@ -30,11 +30,15 @@ def evaluate_routing(q, qd, lengths, bodies, local, entry, mu, v_sat, paid_out):
     oy[2] = lengths[0] * math.sin(ang[1])
     ox[3] = ox[2] + lengths[1] * math.cos(ang[2])
     oy[3] = oy[2] + lengths[1] * math.sin(ang[2])
+    cos_b = np.empty(4)  # each body's rotation, once (every point on it shares it)
+    sin_b = np.empty(4)
+    for b in range(4):
+        cos_b[b], sin_b[b] = math.cos(ang[b]), math.sin(ang[b])
     pts = np.empty((m * t, 2))
     for i in range(m):
         for j in range(t):
             b = bodies[i, j]
-            c, s = math.cos(ang[b]), math.sin(ang[b])
+            c, s = cos_b[b], sin_b[b]
             lx, ly = local[i, j, 0], local[i, j, 1]
             pts[i * t + j, 0] = ox[b] + c * lx - s * ly
             pts[i * t + j, 1] = oy[b] + s * lx + c * ly
