@@ -66,8 +66,11 @@ def bench_console(seconds: float) -> int:
     if not CHROMIUM.exists():
         print(f"bench --console needs Debian's chromium at {CHROMIUM} (apt-get install -y chromium)")
         return 2
-    from playwright.sync_api import sync_playwright
-
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        print("bench --console needs the Playwright package (a test extra: pip install -e '.[test]')")
+        return 2
     from cdm_console.console.app import ConsoleApp
 
     app = ConsoleApp("lims_elbow", port=0).start()
