@@ -2,8 +2,9 @@
 
 For each worker count it prints the cluster's start-up (worker processes, with this process warming
 the numba cache meanwhile), the runs' phase, the whole wall time (start-up and shutdown included),
-runs/s once the cluster is up and over the whole wall time, and the CPU seconds each run took (which
-other processes' load does not inflate). The load average is printed before and after: numbers
+runs/s once the cluster is up and over the whole wall time, the CPU seconds each run took in its
+worker and this process's (the client's and the scheduler's) CPU seconds per run, which other
+processes' load does not inflate. The load average is printed before and after: numbers
 taken on a busy machine are not comparable with a quiet one's. The study is written to a temporary
 sessions root, so the benchmark leaves nothing behind.
 """
@@ -33,6 +34,9 @@ class Timing:
     runs_s: float
     wall_s: float
     cpu_per_run_s: float
+    """CPU time of one run, in its worker."""
+    here_per_run_s: float
+    """CPU time of this process (the client and the LocalCluster's scheduler) during the runs, per run."""
 
     @property
     def rate(self) -> float:
@@ -54,13 +58,14 @@ def time_study(workers: int) -> Timing:
     with tempfile.TemporaryDirectory() as root:
         spec = validated(StudySpec(f"bench-{workers}", "grid", "lims_elbow", "exp1", "proposed", axes=BENCH_AXES))
         start = time.perf_counter()
-        with dask_client(workers=workers, warm=spec) as client:
-            up = time.perf_counter()
+        with dask_client(workers=workers, warm=spec, fork=True) as client:
+            up, here = time.perf_counter(), time.process_time()
             rows = run_study(spec, client, root=root)
-            done = time.perf_counter()
+            done, here = time.perf_counter(), time.process_time() - here
         wall = time.perf_counter() - start
     cpu = sum(r["cpu_s"] for r in rows) / max(len(rows), 1)
-    return Timing(len(rows), sum(r["status"] != "ok" for r in rows), up - start, done - up, wall, cpu)
+    return Timing(len(rows), sum(r["status"] != "ok" for r in rows), up - start, done - up, wall, cpu,
+                  here / max(len(rows), 1))
 
 
 def bench_study(worker_counts: tuple[int, ...] = (2, 1)) -> dict[int, Timing]:
@@ -69,13 +74,14 @@ def bench_study(worker_counts: tuple[int, ...] = (2, 1)) -> dict[int, Timing]:
     print(f"study bench: LIMS exp1 (proposed), 10 x 10 grid of A, B; {os.cpu_count()} cores; "
           f"load average before: {_load()}")
     print(f"{'workers':>7s} {'runs':>5s} {'failed':>6s} {'start s':>8s} {'runs s':>7s} {'wall s':>7s} "
-          f"{'runs/s':>7s} {'runs/s all':>10s} {'CPU s/run':>10s}")
+          f"{'runs/s':>7s} {'runs/s all':>10s} {'CPU s/run':>10s} {'here s/run':>10s}")
     timings: dict[int, Timing] = {}
     for workers in worker_counts:
         t = timings[workers] = time_study(workers)
         print(f"{workers:7d} {t.runs:5d} {t.failed:6d} {t.start_s:8.1f} {t.runs_s:7.1f} {t.wall_s:7.1f} "
-              f"{t.rate:7.2f} {t.overall_rate:10.2f} {t.cpu_per_run_s:10.3f}", flush=True)
-    print("runs/s: once the cluster is up; runs/s all: over the whole wall time (start-up and shutdown included)")
+              f"{t.rate:7.2f} {t.overall_rate:10.2f} {t.cpu_per_run_s:10.3f} {t.here_per_run_s:10.4f}", flush=True)
+    print("runs/s: once the cluster is up; runs/s all: over the whole wall time (start-up and shutdown included); "
+          "CPU s/run: in the workers; here s/run: this process's (client and scheduler) CPU per run")
     if 1 in timings and len(timings) > 1:
         most = max(timings)
         print(f"speed-up with {most} workers: {timings[most].rate / timings[1].rate:.2f}x runs/s once up, "

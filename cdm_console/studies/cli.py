@@ -139,7 +139,7 @@ def _run(spec: StudySpec, args: argparse.Namespace) -> int:
     prepare(spec)  # refuse a different stored spec before starting a cluster
     bar = ProgressBar(quiet=args.quiet)
     try:
-        with dask_client(args.scheduler, args.workers, warm=spec) as client:
+        with dask_client(args.scheduler, args.workers, warm=spec, fork=True) as client:
             rows = run_study(spec, client, on_row=bar.update)
     except StudyInterrupted:
         bar.close()

@@ -3,14 +3,15 @@
 Runs are submitted in batches (`evaluate_batch`, several runs a task, so that scheduling costs
 little next to the runs) to single-threaded worker processes; rows are stored as they arrive, so an
 interrupted study resumes with only its missing runs. Ctrl-C cancels the outstanding tasks and keeps
-the rows. Before a LocalCluster's workers get their first task, this process builds the base run and
-takes a tick, so a cold numba cache is compiled once (here) and every worker loads it.
+the rows. Before a LocalCluster starts, this process builds the base run and takes a tick, so a cold
+numba cache is compiled once (here) and the workers load it, or inherit it loaded (`fork`).
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import multiprocessing
 import os
 import shutil
 import threading
@@ -40,7 +41,7 @@ from cdm_console.studies.store import (
 #: Called with (row, rows done, rows planned) as each row arrives.
 RowCallback = Callable[[dict[str, Any], int, int], None]
 #: Least time between two rewrites of rows.parquet while rows stream in (the last one is always written).
-SAVE_INTERVAL_S = 0.5
+SAVE_INTERVAL_S = 2.0
 #: Most runs in one task: enough that a task's overhead is small next to its runs, few enough that
 #: rows stream in and the last tasks share out evenly (a batch is also at most a quarter of a worker's share).
 MAX_BATCH = 8
@@ -69,12 +70,16 @@ def warm_up(spec: StudySpec) -> None:
 
 
 @contextmanager
-def dask_client(scheduler: str | None = None, workers: int | None = None,
-                warm: StudySpec | None = None) -> Iterator[Client]:
+def dask_client(scheduler: str | None = None, workers: int | None = None, warm: StudySpec | None = None, *,
+                fork: bool = False) -> Iterator[Client]:
     """A client of `scheduler`, or of a LocalCluster of `workers` single-threaded processes (default: one a core).
 
-    With `warm`, a LocalCluster's workers start while this process warms the numba cache for that
-    study (`warm_up`); the client is handed out once both are done.
+    With `warm`, this process first builds that study's base run and takes a tick (`warm_up`): a
+    cold numba cache compiles once, here. With `fork` (the command line, whose process does nothing
+    else meanwhile) the workers are then forked from this process where the platform can, so they
+    start with the kit and its compiled kernels loaded instead of importing and loading them (about a
+    second of CPU each); the console, whose process runs a live run and a web server's threads,
+    starts fresh ones.
     """
     if scheduler:
         try:
@@ -86,16 +91,15 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
             yield client
         return
     n = workers or os.cpu_count() or 1
-    warming = threading.Thread(target=_quiet(warm_up), args=(warm,), name="cdm-warm-up") if warm else None
-    if warming is not None:
-        warming.start()
+    if warm is not None:
+        _quiet(warm_up)(warm)
+    method = "fork" if fork and "fork" in multiprocessing.get_all_start_methods() else "spawn"
     # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
     # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
-    with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s"}), \
+    with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s",
+                          "distributed.worker.multiprocessing-method": method}), \
             LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                          silence_logs=logging.CRITICAL) as cluster, Client(cluster, timeout="180s") as client:
-        if warming is not None:
-            warming.join()
         yield client
 
 
