@@ -154,6 +154,8 @@ class StudiesTab:
         if which == "Stop":
             self._stop.set()
             return
+        if which not in KIND_OF:
+            raise StudyError(f"unknown study kind {which!r}; choose one of {', '.join(KIND_OF)}")
         if self.running or (self._thread is not None and self._thread.is_alive()):
             raise StudyError("a study is already running; stop it first")
         spec = validated(self.spec_from_form(KIND_OF[which]))

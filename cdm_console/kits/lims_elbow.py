@@ -36,7 +36,7 @@ class LimsKit:
     default_controller = "proposed"
     default_experiment = "exp1"
     #: Metrics of `cdm-console run --experiment all --table` (the paper's, plus bound and slack summaries).
-    #: Table III is shown both over the whole run and over the steady window (`mae_window_s`, 1.8-6 s).
+    #: Table III is shown both over the whole run and over the steady window (the experiment's `mae_window_s`).
     table_metrics = ("mae_deg", "mae_deg_window", "max_abs_err_deg", "tau_hat_min_nm", "tau_hat_max_nm",
                      "tau_hat_min_nm_window", "tau_hat_max_nm_window", "tau_exceed_s", "tau_exceed_max_nm",
                      "sigma_saturated_s", "min_tension_n", "min_tension_n_window", "below_f0_s", "q_tilde_max_deg",
@@ -44,6 +44,11 @@ class LimsKit:
 
     def __init__(self, robot_file: Path | None = None) -> None:
         self.robot_file = robot_file or ROBOTS_DIR / "lims_elbow" / "robot.yaml"
+
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF its robot file names (beside that file), which the console draws."""
+        return self.description.urdf_path
 
     def with_robot_file(self, robot_file: Path) -> LimsKit:
         """The same kit reading another robot file (validated on first use)."""
@@ -70,6 +75,14 @@ class LimsKit:
                     if controller not in CONTROLLERS:
                         raise RobotFileError(f"{self.robot_file}: experiments.{name}.paper.{metric}.{controller}: "
                                              f"unknown controller; available: {', '.join(CONTROLLERS)}")
+        for name, (_, params) in CONTROLLERS.items():  # the robot file is the only home of a preset value
+            if name not in description.controller_presets:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}: missing; expected its preset "
+                                     "(source and values)")
+            missing = [p for p in params if p.name not in description.controller_presets[name]["values"]]
+            if missing:
+                raise RobotFileError(f"{self.robot_file}: controllers.{name}.values.{missing[0].name}: missing; "
+                                     f"expected a value in {missing[0].range_text()}")
         return description
 
     def _check_variants(self, description: LimsDescription, experiment: str, controller: str) -> None:
