@@ -6,7 +6,7 @@ import pytest
 
 from cdm_console.registry import KITS, get_kit
 from cdm_console.studies.engine import check_metric_names, run_base
-from cdm_console.studies.evaluate import RunBase, evaluate
+from cdm_console.studies.evaluate import RunBase, evaluate, robot_digest
 from cdm_console.studies.points import planned_points
 from cdm_console.studies.spec import Axis, Constraint, StudyError, StudySpec, Tuning, parse_axis, validated
 from cdm_console.studies.store import flatten
@@ -86,3 +86,11 @@ def test_a_row_has_every_metric_a_claim_reads() -> None:
 
     row = evaluate(RunBase("lims_elbow", "exp2", "proposed"), {"tau_m": 5.0})
     assert row["status"] == "ok" and row["metrics"] == run_metrics("lims_elbow", "exp2", {"tau_m": 5.0}, "proposed")
+
+
+def test_a_worker_with_another_robot_file_refuses_the_run() -> None:
+    """Rows are a function of the robot file's contents: a worker whose file differs says so instead of running."""
+    row = evaluate(RunBase("lims_elbow", "exp2", "proposed", robot_digest="0" * 64), {})
+    assert row["status"] == "error" and "robot file" in row["reason"] and not row["metrics"]
+    assert evaluate(RunBase("lims_elbow", "exp2", "proposed", robot_digest=robot_digest("lims_elbow")),
+                    {"K2": 0.0})["status"] == "diverged"
