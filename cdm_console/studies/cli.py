@@ -139,8 +139,11 @@ def _run(spec: StudySpec, args: argparse.Namespace) -> int:
     try:
         with dask_client(args.scheduler, args.workers, warm=spec, fork=True) as client:
             rows = run_study(spec, client, on_row=bar.update)
-    except StudyInterrupted:
+    except (StudyInterrupted, KeyboardInterrupt):  # KeyboardInterrupt: while the cluster starts or closes
         bar.close()
+        if not (store.study_dir(spec.name) / store.SPEC_FILE).is_file():
+            print("cdm-console: interrupted before the study started; nothing was written", file=sys.stderr)
+            return 130
         kept = len(store.load_rows(spec.name))
         print(f"cdm-console: interrupted: {kept} rows kept in {store.study_dir(spec.name)}; "
               f"`cdm-console study resume {spec.name}` runs the rest", file=sys.stderr)

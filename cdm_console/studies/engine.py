@@ -14,10 +14,11 @@ import math
 import multiprocessing
 import os
 import shutil
+import signal
 import threading
 import time
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +46,8 @@ SAVE_INTERVAL_S = 2.0
 #: Most runs in one task: enough that a task's overhead is small next to its runs, few enough that
 #: rows stream in and the last tasks share out evenly (a batch is also at most a quarter of a worker's share).
 MAX_BATCH = 8
+#: The Dask preload every LocalCluster worker runs as it starts (it leaves Ctrl-C to this process).
+WORKER_SETUP = "cdm_console.studies.worker_setup"
 
 
 class StudyInterrupted(Exception):
@@ -97,10 +100,32 @@ def dask_client(scheduler: str | None = None, workers: int | None = None, warm: 
     # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
     # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
     with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s",
-                          "distributed.worker.multiprocessing-method": method}), \
-            LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                         silence_logs=logging.CRITICAL) as cluster, Client(cluster, timeout="180s") as client:
+                          "distributed.worker.multiprocessing-method": method}), ExitStack() as stack:
+        with _ctrl_c_deferred():  # a cluster interrupted half-built cannot close cleanly: let it finish starting
+            cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                       dashboard_address=":0", silence_logs=logging.CRITICAL,
+                                                       preload=[WORKER_SETUP]))
+            client = stack.enter_context(Client(cluster, timeout="180s"))
         yield client
+
+
+@contextmanager
+def _ctrl_c_deferred() -> Iterator[None]:
+    """Hold a Ctrl-C that arrives inside the block and raise it (KeyboardInterrupt) once the block is done.
+
+    Only the main thread receives signals; elsewhere (the console's study thread) this does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda number, _frame: caught.append(number))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if caught:
+        raise KeyboardInterrupt
 
 
 def _quiet(func: Callable[[StudySpec], None]) -> Callable[[StudySpec], None]:

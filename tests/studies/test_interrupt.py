@@ -6,6 +6,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -43,3 +44,19 @@ def test_ctrl_c_keeps_rows_and_resume_finishes(root: Path) -> None:
     rows = store.load_rows("long")
     assert [r["run"] for r in rows] == list(range(30))
     assert results([r for r in rows if r["run"] in {k["run"] for k in kept}]) == results(kept)
+
+
+def test_ctrl_c_while_the_cluster_starts_is_held_until_it_is_up() -> None:
+    """A LocalCluster interrupted half-built cannot close cleanly: Ctrl-C there is raised once the block is done."""
+    from cdm_console.studies.engine import _ctrl_c_deferred
+
+    reached_end = False
+    try:
+        with _ctrl_c_deferred():
+            signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)  # delivered to this thread now
+            reached_end = True
+    except KeyboardInterrupt:
+        assert reached_end
+    else:
+        raise AssertionError("the held Ctrl-C was not raised")
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
