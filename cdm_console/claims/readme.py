@@ -86,8 +86,16 @@ def stale(readme: str, results: list[ClaimResult]) -> list[str]:
     return lines
 
 
+ROUND_OFF = 1e-12
+"""Values below this (SI units) are round-off: their digits change with the machine's BLAS kernels and
+library versions, so the README shows them as a bound, not as digits that a test would chase."""
+
+
 def _shown(result: ClaimResult) -> Any:
-    """The sim number a row shows: the claim's value, or 'not evaluated' for a claim without one that stopped."""
+    """The sim number a row shows: the claim's value (a bound where it is round-off), or 'not evaluated'
+    for a claim without one that stopped."""
     if result.claim.value is not None:
+        if isinstance(result.value, float) and 0 < abs(result.value) < ROUND_OFF:
+            return f"< {ROUND_OFF:g} (round-off)"
         return result.value
     return "not evaluated" if result.problem else None
