@@ -12,6 +12,8 @@ from cdm_console.calibration import store
 from cdm_console.console.app import ConsoleApp
 from cdm_console.sessions.store import ROOT_ENV
 
+from .operator import open_console
+
 playwright = pytest.importorskip("playwright.sync_api")
 CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -27,8 +29,8 @@ def page(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[object]:
     try:
         with playwright.sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-            tab = browser.new_page(viewport={"width": 1400, "height": 1000})
-            tab.goto(app.url)
+            # Once the page is up (a tab clicked while the page still loads could wait on it for good).
+            tab = open_console(browser, app, {"width": 1400, "height": 1000})
             tab.get_by_role("tab", name="Calibrate").click(timeout=30_000)
             yield tab
             browser.close()
@@ -51,6 +53,8 @@ def walk_wizard(page: object, *, load_kg: float | None = None, max_clicks: int =
             field.fill(str(load_kg))
             field.press("Tab")
             expect(page.get_by_text(f"Known load used: {load_kg:g} kg")).to_be_visible(timeout=20_000)
+        if "Slow motion test" in title:  # the rig the step drives is what the 3D view and the plots show
+            expect(page.get_by_text("show the calibration rig")).to_be_visible(timeout=30_000)
         saving = "Save and activate" in title
         if saving:
             expect(button).to_have_text("Save")
