@@ -30,16 +30,20 @@ from cdm_console.calibration.procedure import ABORTED, ACTIVE, FAILED, FINISHED,
 from cdm_console.calibration.rig import PROCEDURE_SET, Rig
 from cdm_console.calibration.truth_check import truth_curve_mm
 from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
+from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.params import ParamError
+from cdm_console.sim.simulation import PlotSpec, Snapshot
 
 Refuse = Callable[[str, viser.ClientHandle | None], None]
 Report = Callable[[str], None]
 PROCEDURES = ("f_kin calibration", "Zero offset")
 RIG_GROUPS = ("plant truth", "non-idealities", "cable loop", "integration")
 NONE = "(none)"
+RIG_ROBOT = KIT.name
+"""The robot the wizard calibrates: its rig is drawn in that robot's 3D view."""
 CONTROL_DT_S = 1e-3
 """The LIMS elbow's joint-loop period: one procedure tick."""
 
@@ -61,8 +65,7 @@ class CalibrateTab:
             self.active_md = gui.add_markdown("")
             self.live_choice = gui.add_dropdown("Live run uses", ("none",), hint="The live run's controller "
                                                 "knowledge: ideal, plant truth (oracle), the active or a saved one")
-            self._wizard = gui.add_folder("Wizard")
-            with self._wizard:
+            with filled_folder(gui, "Wizard") as self._wizard:
                 self.choice = gui.add_dropdown("Procedure", PROCEDURES)
                 self.real_time = gui.add_checkbox("Real-time motions", True,
                                                   hint="Run the slow motion tests and pushes at the rig's pace "
@@ -85,8 +88,7 @@ class CalibrateTab:
                                                                "simulation truth: true − ideal [mm]", dual=False),
                                             title="f_kin against the ideal (cable length)", scales=_scales(),
                                             height=180)
-            self._saved_folder = gui.add_folder("Saved calibrations")
-            with self._saved_folder:
+            with filled_folder(gui, "Saved calibrations") as self._saved_folder:
                 self.saved = gui.add_dropdown("Calibration", (NONE,))
                 self.saved_md = gui.add_markdown("")
                 self.activate_button = gui.add_button("Activate")
@@ -129,6 +131,18 @@ class CalibrateTab:
         for handle in (self.active_md, self.live_choice, self._wizard, self._saved_folder):
             handle.visible = lims
         self.elsewhere_md.visible = not lims
+
+    def rig(self) -> tuple[int, Snapshot, tuple[PlotSpec, ...]] | None:
+        """The rig the current step drives, while a procedure moves it: (its id, its frame, its plots).
+
+        None when no procedure is active or its step moves nothing (an operator step, a fit).
+        """
+        with self._lock:
+            p = self.procedure
+            sim = getattr(getattr(p.current, "motion", None), "sim", None) if p is not None else None
+            if p is None or p.state != ACTIVE or sim is None or not sim.recorder.length:
+                return None
+            return id(sim), sim.snapshot(), sim.plot_specs()
 
     def stop(self) -> None:
         """Stop the worker thread."""
@@ -334,6 +348,8 @@ def _step_text(p: Procedure, view: Any) -> str:
     if isinstance(p, ZeroOffsetCalibration):
         lines[0] += f" (round {p.round})"
     lines += [f"*Operator:* {view.instruction}", f"*System:* {view.system}"]
+    if "known_load_kg" in [i.name for i in view.inputs]:  # what Next will use, whatever the box was left showing
+        lines.append(f"*Known load used:* {p.params['known_load_kg']:g} kg")
     if view.status:
         lines.append(f"`{view.status}`")
     if view.state == FAILED:

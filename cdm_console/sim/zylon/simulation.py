@@ -182,9 +182,9 @@ class ZylonSimulation:
 
     def _check_health(self) -> None:
         error = self.target.q - self.x.q
-        if not (np.all(np.isfinite(self.x.q)) and np.all(np.isfinite(self.x.sigma1))):
+        if not (np.isfinite(self.x.q).all() and np.isfinite(self.x.sigma1).all()):
             self._diverged("state is not finite")
-        elif np.max(np.abs(error)) > DIVERGED_RAD:
+        elif np.abs(error).max() > DIVERGED_RAD:
             self._diverged(f"joint error {np.max(np.abs(error)):.3g} rad exceeds {DIVERGED_RAD:.3g} rad")
 
     def _diverged(self, reason: str) -> None:
@@ -245,7 +245,7 @@ class ZylonSimulation:
     def metrics(self) -> dict[str, Any]:
         """The five metrics of the random-steps experiment (see `metrics.step_metrics`)."""
         return step_metrics(
-            self.record(),
+            self.recording.views(),  # views, not copies: a 450 s run's columns are 20 MB
             self.n,
             self.v_start,
             settling_fraction=self.params["settling_fraction"],
