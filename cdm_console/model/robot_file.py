@@ -300,14 +300,17 @@ def load_yaml(path: Path, error: type[ValueError] = RobotFileError) -> dict[str,
     calibration record) with the robot-file rules; every failure is a one-line `error` naming the file."""
     if path.is_dir():
         raise error(f"{path}: is a folder; expected a YAML file")
+    if path.exists() and not path.is_file():  # a device or a pipe: reading could block or never end
+        raise error(f"{path}: not a regular file; expected a YAML file")
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)  # bounded: the file may grow while it is read
     except FileNotFoundError:
         raise error(f"{path}: file not found") from None
     except OSError as exc:
         raise error(f"{path}: cannot be read ({exc.strerror or exc})") from None
     if len(raw) > MAX_FILE_BYTES:
-        raise error(f"{path}: {len(raw)} bytes; a file of this kind is at most {MAX_FILE_BYTES} bytes")
+        raise error(f"{path}: more than {MAX_FILE_BYTES} bytes; a file of this kind is smaller")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

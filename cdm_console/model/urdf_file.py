@@ -14,12 +14,21 @@ import pinocchio as pin
 
 from cdm_console.model.robot_file import RobotFileError
 
+#: Largest URDF read (the shipped ones are a few kB; meshes are separate files).
+MAX_URDF_BYTES = 10_000_000
+
 
 def read_urdf_model(urdf_path: Path, robot_file: Path, joints: tuple[str, ...] = (), **options: Any) -> pin.Model:
     """The Pinocchio model of `urdf_path`, which must hold the named `joints`."""
     where = f"{robot_file}: urdf: {urdf_path.name}"
+    if urdf_path.exists() and not urdf_path.is_file():  # a folder, a device or a pipe
+        raise RobotFileError(f"{where}: not a regular file")
     try:
-        text = urdf_path.read_text(encoding="utf-8")
+        with urdf_path.open("rb") as handle:
+            raw = handle.read(MAX_URDF_BYTES + 1)
+        if len(raw) > MAX_URDF_BYTES:
+            raise RobotFileError(f"{where}: more than {MAX_URDF_BYTES} bytes; a URDF of this kind is smaller")
+        text = raw.decode("utf-8")
     except FileNotFoundError:
         raise RobotFileError(f"{where}: file not found") from None
     except UnicodeDecodeError:

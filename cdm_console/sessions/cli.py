@@ -73,7 +73,10 @@ def _status(session: Session) -> str:
 
 def cmd_list(args: argparse.Namespace) -> int:
     """Print one line per stored session."""
-    sessions = list_sessions()
+    unreadable: dict[str, str] = {}
+    sessions = list_sessions(unreadable=unreadable)
+    for name, reason in unreadable.items():
+        print(f"cdm-console: session {name!r} is unreadable: {reason}", file=sys.stderr)
     if not sessions:
         print(f"no sessions in {sessions_root()}")
         return 0

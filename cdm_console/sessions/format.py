@@ -30,6 +30,10 @@ from typing import Any
 
 import numpy as np
 import yaml
+from pydantic import ConfigDict, Field
+
+from cdm_console.model.robot_file import Section, load_yaml, validate
+from cdm_console.sessions.store import SessionError
 
 #: Version of this layout, stored in session.yaml.
 FORMAT_VERSION = 1
@@ -84,7 +88,47 @@ def plain(value: Any) -> Any:
     return value
 
 
-def read_yaml(path: Path) -> dict[str, Any]:
-    """Read a YAML mapping."""
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    return data if isinstance(data, dict) else {}
+class PlotSpecEntry(Section):
+    """One live plot as stored (`Simulation.plot_specs`)."""
+
+    title: str
+    signals: list[str]
+    unit: str
+    labels: list[str]
+    dashed: list[str] = Field(default_factory=list)
+
+
+class ParamChange(Section):
+    """One live parameter change as stored: sim time, name, value, and who asked for it when known."""
+
+    t: float
+    name: str
+    value: Any
+    by: dict[str, Any] | None = None
+
+
+class SessionMeta(Section):
+    """What session.yaml must hold for the readers (replay, export, compare, report); the run's own
+    metadata (`Simulation.metadata`, different per robot) is kept beside it as written."""
+
+    model_config = ConfigDict(**{**Section.model_config, "extra": "allow"})
+    format: int
+    name: str
+    robot: str
+    created_utc: str
+    complete: bool
+    ended_by: str | None
+    control_dt: float = Field(gt=0)
+    t_start: float
+    plot_specs: list[PlotSpecEntry]
+    param_changes: list[ParamChange]
+    rows: int = Field(ge=0)
+    params: dict[str, Any] = Field(default_factory=dict)
+    column_units: dict[str, str] | None = None
+    metrics: dict[str, Any] | None = None
+
+
+def read_meta(path: Path) -> dict[str, Any]:
+    """Read session.yaml with the robot-file YAML rules and check it against `SessionMeta`; a `SessionError`
+    naming the file and field otherwise."""
+    return validate(load_yaml(path, SessionError), SessionMeta, path, SessionError)

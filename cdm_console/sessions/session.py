@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from cdm_console.sessions.format import ROW_PREFIX, chunk_paths, read_yaml
+from cdm_console.sessions.format import ROW_PREFIX, chunk_paths, read_meta
 from cdm_console.sessions.frames import Frames, concat_frames
 from cdm_console.sessions.store import META_FILE, SessionError, existing_session_dir, session_names
 from cdm_console.sessions.units import column_unit
@@ -98,7 +98,7 @@ def load_session(name: str, root: str | Path | None = None, *, times_only: bool 
     With `times_only`, only the 't' column is read (enough for listing: rows, span, completeness).
     """
     path = existing_session_dir(name, root)
-    meta = read_yaml(path / META_FILE)
+    meta = read_meta(path / META_FILE)
     parts, warnings = _read_chunks(path, times_only)
     columns: dict[str, np.ndarray] = {}
     row_parts = [p for p in parts if ROW_PREFIX + "t" in p]
@@ -129,9 +129,17 @@ def _read_chunks(path: Path, times_only: bool) -> tuple[list[dict[str, np.ndarra
     return parts, warnings
 
 
-def list_sessions(root: str | Path | None = None) -> list[Session]:
-    """Every stored session with its metadata and times only (sorted by name)."""
-    return [load_session(name, root, times_only=True) for name in session_names(root)]
+def list_sessions(root: str | Path | None = None, unreadable: dict[str, str] | None = None) -> list[Session]:
+    """Every readable stored session with its metadata and times only (sorted by name); each one whose
+    session.yaml is refused goes into `unreadable` (name -> the one-line reason) when given."""
+    sessions = []
+    for name in session_names(root):
+        try:
+            sessions.append(load_session(name, root, times_only=True))
+        except SessionError as exc:
+            if unreadable is not None:
+                unreadable[name] = str(exc)
+    return sessions
 
 
 def change_line(change: dict[str, Any]) -> str:
