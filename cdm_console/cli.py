@@ -10,10 +10,11 @@ import argparse
 import importlib
 import json
 import os
+import socket
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from cdm_console import __version__
 from cdm_console.model.robot_file import RobotFileError
@@ -37,9 +38,16 @@ TOKEN_ENV, OBSERVER_TOKEN_ENV = "CDM_CONSOLE_TOKEN", "CDM_CONSOLE_OBSERVER_TOKEN
 """Environment variables `serve` takes its tokens from when --token / --observer-token are not given."""
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a refused argument is one line (the usage block is what --help prints)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    """The full argument parser."""
-    parser = argparse.ArgumentParser(prog="cdm-console", description=__doc__, epilog=SESSIONS_HELP + ".")
+    """The full argument parser (its sub-command parsers are `_Parser`s too)."""
+    parser = _Parser(prog="cdm-console", description=__doc__, epilog=SESSIONS_HELP + ".")
     parser.add_argument("--version", action="version", version=f"cdm-console {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -87,8 +95,8 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_serve_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--robot", default="lims_elbow", choices=robot_choices())
     parser.add_argument("--robot-file", type=Path, help="use this robot.yaml instead of the shipped one")
-    parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
-    parser.add_argument("--port", type=int, default=8080)
+    parser.add_argument("--host", default="127.0.0.1", type=_host, help="address to bind (default: loopback only)")
+    parser.add_argument("--port", type=_port, default=8080, help="TCP port (default 8080; 0: any free port)")
     parser.add_argument("--experiment", default=None)
     parser.add_argument("--controller", default=None)
     parser.add_argument("--token", default=os.environ.get(TOKEN_ENV) or None,
@@ -100,6 +108,27 @@ def _add_serve_args(parser: argparse.ArgumentParser) -> None:
                         help="another web origin allowed to connect (e.g. https://proxy.lab:443; repeatable)")
     parser.add_argument("--single-operator", action="store_true",
                         help="one operator tab steers at a time; the others watch until it hands over")
+
+
+def _port(text: str) -> int:
+    """A TCP port for --port (refused here: a bad one would only fail in the server's thread)."""
+    try:
+        port = int(text, 10)
+    except ValueError:
+        port = -1
+    if not 0 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"expected a port number from 0 to 65535, got {text!r}")
+    return port
+
+
+def _host(text: str) -> str:
+    """An address --host can bind: one this machine resolves (an unknown one would leave serve waiting)."""
+    try:
+        socket.getaddrinfo(text, None, proto=socket.IPPROTO_TCP)
+    except (OSError, UnicodeError):
+        raise argparse.ArgumentTypeError(f"expected an address or host name this machine resolves, got {text!r}") \
+            from None
+    return text
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
@@ -118,6 +147,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """Run one experiment (or all, as tables) headless."""
+    _check_run_flags(args)
     kit = _kit(args)
     if args.experiment == "all":
         from cdm_console.tables import print_tables
@@ -163,6 +193,19 @@ def cmd_run(args: argparse.Namespace) -> int:
         if not sim.health.ok:
             print(f"  STOPPED: {sim.health.reason}")
     return 0 if sim.health.ok else 3
+
+
+def _check_run_flags(args: argparse.Namespace) -> None:
+    """Refuse flags that `run` would otherwise ignore without a word."""
+    every = args.experiment == "all"
+    for flag, used, wrong in (("--save", args.save is not None, every), ("--table", args.table, not every),
+                              ("--force", args.force, args.save is None), ("--set", bool(args.assignments), every),
+                              ("--controller", args.controller is not None, every)):
+        if used and wrong:
+            needs = {"--save": "one experiment (not --experiment all)", "--table": "--experiment all",
+                     "--force": "--save NAME", "--set": "one experiment (the tables run the paper's values)",
+                     "--controller": "one experiment (the tables run every controller)"}[flag]
+            raise ValueError(f"{flag} goes with {needs}")
 
 
 def _kit(args: argparse.Namespace) -> Any:

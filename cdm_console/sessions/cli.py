@@ -8,6 +8,7 @@ with exit code 2.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -34,8 +35,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     export.add_argument("name")
     export.add_argument("--format", required=True, choices=sorted(EXPORTERS))
     export.add_argument("--out", required=True, type=Path, help="file to write")
-    export.add_argument("--from", dest="t_from", type=float, metavar="S", help="first sim time to include (s)")
-    export.add_argument("--to", dest="t_to", type=float, metavar="S", help="last sim time to include (s)")
+    export.add_argument("--from", dest="t_from", type=_seconds, metavar="S", help="first sim time to include (s)")
+    export.add_argument("--to", dest="t_to", type=_seconds, metavar="S", help="last sim time to include (s)")
     export.set_defaults(func=_guarded(cmd_export))
     comp = commands.add_parser("compare", help="setup, metrics and signal differences of two sessions")
     comp.add_argument("a")
@@ -65,6 +66,17 @@ def _guarded(handler: Handler) -> Handler:
 
     run.__doc__ = handler.__doc__
     return run
+
+
+def _seconds(text: str) -> float:
+    """A finite sim time for --from / --to."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number of seconds, got {text!r}")
+    return value
 
 
 def _status(session: Session) -> str:

@@ -10,6 +10,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from cdm_console.sessions.store import SessionError
+
 if TYPE_CHECKING:
     from cdm_console.sessions.session import Session
 
@@ -32,4 +34,8 @@ def exporter(fmt: str) -> Exporter:
 
 def export(session: Session, fmt: str, out: Path, *, t_from: float | None = None, t_to: float | None = None) -> int:
     """Write `session` to `out` in format `fmt` ('csv' or 'mcap'); ValueError names the formats."""
-    return exporter(fmt)(session.require_rows("export"), out, t_from=t_from, t_to=t_to)
+    write = exporter(fmt)
+    if not len(session.require_rows("export").window(t_from, t_to)["t"]):
+        raise SessionError(f"session {session.name!r} has no rows between --from {t_from} and --to {t_to} "
+                           f"(it spans {session.t[0]:.3f} to {session.t[-1]:.3f} s)")
+    return write(session, out, t_from=t_from, t_to=t_to)

@@ -22,6 +22,9 @@ from cdm_console.registry import get_kit
 from cdm_console.sessions.store import validate_name
 
 KINDS = ("grid", "mc", "tune")
+#: Most runs one study may ask for (grid cells, draws or a tuning budget): its rows are held in memory and
+#: rewritten at each row, and 1e5 runs is already days on one machine. A larger count is a typo, refused.
+MAX_RUNS = 100_000
 #: Comparison operators a constraint may use.
 OPERATORS = {"<=": operator.le, ">=": operator.ge, "==": operator.eq, "<": operator.lt, ">": operator.gt}
 _CONSTRAINT_RE = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_.]*)\s*(<=|>=|==|<|>)\s*(\S+)\s*$")
@@ -142,6 +145,8 @@ def axis_values(body: str | list[Any], where: str) -> list[Any]:
             if start <= 0 or stop <= 0:
                 raise StudyError(f"{where}: log:{parts[0]}:{parts[1]} needs positive ends")
             start, stop = math.log10(start), math.log10(stop)
+        if count > MAX_RUNS:
+            raise StudyError(f"{where}: COUNT {count} is more than a study may run ({MAX_RUNS})")
         values = [float(v) for v in spacing(start, stop, count)] if count > 0 else []
     else:
         values = [v.strip() for v in body.split(",") if v.strip()]
@@ -203,8 +208,12 @@ def validated(spec: StudySpec) -> StudySpec:
             axes.append(Axis(axis.name, values))
         if len({a.name for a in axes}) != len(axes):
             raise StudyError("axes: a parameter is varied twice")
+        if math.prod(len(a.values) for a in axes) > MAX_RUNS:
+            raise StudyError(f"axes: {math.prod(len(a.values) for a in axes)} cells; a study runs at most {MAX_RUNS}")
     if spec.kind == "mc" and spec.draws < 1:
         raise StudyError(f"draws: expected at least 1 draw, got {spec.draws}")
+    if spec.kind == "mc" and spec.draws > MAX_RUNS:
+        raise StudyError(f"draws: expected at most {MAX_RUNS} draws, got {spec.draws}")
     if spec.kind == "tune":
         if not spec.objective:
             raise StudyError("objective: a tuning study needs a metric to minimise (--objective NAME)")
@@ -217,6 +226,8 @@ def _check_tuning(tuning: Tuning | None, params: ParamSet) -> None:
         raise StudyError("tuning: a tuning study needs gains and a budget")
     if tuning.budget < 1:
         raise StudyError(f"budget: expected at least 1 run, got {tuning.budget}")
+    if tuning.budget > MAX_RUNS:
+        raise StudyError(f"budget: expected at most {MAX_RUNS} runs, got {tuning.budget}")
     if tuning.batch < 1:
         raise StudyError(f"batch: expected at least 1 run per batch, got {tuning.batch}")
     if not tuning.gains:
