@@ -115,6 +115,8 @@ class SessionMeta(Section):
     format: int
     name: str
     robot: str
+    controller: str
+    experiment: str
     created_utc: str
     complete: bool
     ended_by: str | None
