@@ -13,11 +13,10 @@ from pathlib import Path
 
 import pytest
 import yaml
-from sessions.fake_sim import FakeSim  # tests/sessions (tests/ is on the path)
+from sessions.conftest import run_recorded  # tests/sessions (tests/ is on the path)
 
 from cdm_console.cli import main
 from cdm_console.model.robot_file import parse_yaml
-from cdm_console.sessions.writer import SessionWriter
 
 from .conftest import SEED, assert_one_line
 
@@ -42,12 +41,8 @@ REFUSED = [
 @pytest.fixture
 def good(sessions_root: Path) -> Path:
     """A short recorded session 'good' under the sessions root; returns its folder."""
-    sim = FakeSim(0.1)
-    writer = SessionWriter.open(sim, "good", root=sessions_root)
-    for _ in range(100):
-        sim.step()
-        writer.update()
-    return writer.close()
+    run_recorded("good", sessions_root, duration_s=0.1)
+    return sessions_root / "good"
 
 
 @pytest.mark.parametrize(("argv", "named"), REFUSED, ids=[" ".join(a)[:60] for a, _ in REFUSED])
