@@ -194,8 +194,9 @@ def test_numbers_written_with_exponents_are_numbers(folders: dict[str, Path]) ->
     assert "experiments.exp1.duration_s" in message and "less than or equal to 600" in message
 
 
-def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
-    """`cdm-console run` on refused files: exit 2, one line on stderr, nothing simulated."""
+def test_run_and_serve_refuse_a_sample_in_one_line(folders: dict[str, Path],
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """`cdm-console run` and `serve` on refused files: exit 2, one line on stderr, nothing simulated or served."""
     rng = random.Random(SEED)
     for robot in sorted(KITS):
         sample = rng.sample(cases(robot), 8)
@@ -204,10 +205,11 @@ def test_run_refuses_a_sample_in_one_line(folders: dict[str, Path], capsys: pyte
             path.write_text(yaml.dump(tree, Dumper=DUMPER, sort_keys=False), encoding="utf-8")
             if not _load(robot, path):
                 continue  # accepted by the loader: `run` would simulate it, which the loader test covers
-            assert main(["run", "--robot", robot, "--robot-file", str(path)]) == 2, case
-            captured = capsys.readouterr()
-            assert "simulated" not in captured.out, case
-            assert_one_line(captured.err, str(path))
+            for command in ("run", "serve"):
+                assert main([command, "--robot", robot, "--robot-file", str(path)]) == 2, (command, case)
+                captured = capsys.readouterr()
+                assert "simulated" not in captured.out and "serving" not in captured.out, case
+                assert_one_line(captured.err, str(path))
 
 
 @pytest.mark.parametrize("robot", ["lims_elbow", "cdsm_3dof"])
