@@ -191,6 +191,8 @@ class SessionWriter:
         """Write what was taken since the last chunk as a new chunk (and session.yaml if parameters changed)."""
         self._last_flush_wall = time.monotonic()
         self._last_flush_t = self.sim.t
+        if self._dir != self.path:  # a staged overwrite stays younger than `leftovers.MIN_AGE_S` while it lives
+            os.utime(self._dir)
         first = self._change_next
         changes = self.sim.param_changes()[first:]
         if changes:

@@ -58,3 +58,21 @@ def test_a_kill_during_the_swap_puts_the_old_session_back(recorded: Callable[...
     assert "put back 1 session(s)" in note and "1 unfinished folder(s)" in note
     assert session_names(root) == ["run1"] and _hidden(root) == []
     assert len(load_session("run1", root).t) > 0
+
+
+def test_a_staged_overwrite_waiting_for_its_first_rows_is_not_a_leftover(recorded: Callable[..., FakeSim],
+                                                                       root: Path) -> None:
+    """A console may hold a paused recording for minutes before its first rows; another command's start-up
+    cleaning must not take its staging folder meanwhile."""
+    recorded("run1", duration_s=0.05)
+    sim = FakeSim(0.1)
+    writer = SessionWriter.open(sim, "run1", root=root, force=True, flush_interval_s=0.0)
+    old = time.time() - MIN_AGE_S - 1
+    os.utime(writer._dir, (old, old))
+    writer.update()  # paused: no rows, but the writer is alive
+    assert clean_leftovers(root) == ""
+    for _ in range(50):
+        sim.step()
+        writer.update()
+    writer.close()
+    assert len(load_session("run1", root).t) == 50 and _hidden(root) == []
