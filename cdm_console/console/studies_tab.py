@@ -190,7 +190,8 @@ class StudiesTab:
                          objective=self.objective.value.strip())
 
     def _work(self, spec: StudySpec) -> None:
-        from cdm_console.studies.engine import StudyInterrupted, dask_client, run_study
+        from cdm_console.studies.cluster import dask_client
+        from cdm_console.studies.engine import StudyInterrupted, run_study
 
         workers = max(1, (os.cpu_count() or 2) - 1)  # leave a core to the live run
         try:

@@ -16,7 +16,8 @@ import tempfile
 import time
 from dataclasses import dataclass
 
-from cdm_console.studies.engine import dask_client, run_study
+from cdm_console.studies.cluster import dask_client
+from cdm_console.studies.engine import run_study
 from cdm_console.studies.spec import Axis, StudySpec, validated
 
 #: A 10 x 10 grid of the joint loop's gains around the paper's A = 766.6, B = 9.43.

@@ -129,7 +129,8 @@ def cmd_resume(args: argparse.Namespace) -> int:
 
 
 def _run(spec: StudySpec, args: argparse.Namespace) -> int:
-    from cdm_console.studies.engine import StudyInterrupted, dask_client, prepare, run_study
+    from cdm_console.studies.cluster import dask_client
+    from cdm_console.studies.engine import StudyInterrupted, prepare, run_study
     from cdm_console.studies.progress import ProgressBar
 
     if args.workers is not None and args.workers < 1:

@@ -1,29 +1,22 @@
-"""Running a study on Dask: a LocalCluster by default, an existing scheduler with `--scheduler`.
+"""Running a study on a Dask cluster: its runs, their rows, resuming and stopping.
 
 Runs are submitted in batches (`evaluate_batch`, several runs a task, so that scheduling costs
 little next to the runs) to single-threaded worker processes; rows are stored as they arrive, so an
 interrupted study resumes with only its missing runs. Ctrl-C cancels the outstanding tasks and keeps
-the rows. Before a LocalCluster starts, this process builds the base run and takes a tick, so a cold
-numba cache is compiled once (here) and the workers load it, or inherit it loaded (`fork`).
+the rows. The cluster itself comes from `studies.cluster`.
 """
 
 from __future__ import annotations
 
-import logging
 import math
-import multiprocessing
-import os
 import shutil
-import signal
 import threading
 import time
-from collections.abc import Callable, Iterator
-from contextlib import ExitStack, contextmanager
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import dask
-from distributed import Client, LocalCluster, as_completed
+from distributed import Client, as_completed
 
 from cdm_console.studies.evaluate import RunBase, evaluate_batch, robot_digest, worker_name
 from cdm_console.studies.points import planned_points
@@ -46,8 +39,6 @@ SAVE_INTERVAL_S = 2.0
 #: Most runs in one task: enough that a task's overhead is small next to its runs, few enough that
 #: rows stream in and the last tasks share out evenly (a batch is also at most a quarter of a worker's share).
 MAX_BATCH = 8
-#: The Dask preload every LocalCluster worker runs as it starts (it leaves Ctrl-C to this process).
-WORKER_SETUP = "cdm_console.studies.worker_setup"
 
 
 class StudyInterrupted(Exception):
@@ -58,85 +49,6 @@ def run_base(spec: StudySpec) -> RunBase:
     """What every run of `spec` shares, with the robot file's digest as this machine has it."""
     return RunBase(spec.robot, spec.experiment, spec.controller, spec.calibration, robot_digest(spec.robot),
                    spec.sessions)
-
-
-def warm_up(spec: StudySpec) -> None:
-    """Build the base run and take a tick in this process, so that a cold numba cache compiles once, here."""
-    from cdm_console.registry import get_kit
-
-    sim = get_kit(spec.robot).build(spec.experiment, spec.controller, overrides=dict(spec.base),
-                                    calibration=spec.calibration)
-    step_many = getattr(sim, "step_many", None)
-    if step_many is not None:
-        step_many(1)
-    sim.step()
-
-
-@contextmanager
-def dask_client(scheduler: str | None = None, workers: int | None = None, warm: StudySpec | None = None, *,
-                fork: bool = False) -> Iterator[Client]:
-    """A client of `scheduler`, or of a LocalCluster of `workers` single-threaded processes (default: one a core).
-
-    With `warm`, this process first builds that study's base run and takes a tick (`warm_up`): a
-    cold numba cache compiles once, here. With `fork` (the command line, whose process does nothing
-    else meanwhile) the workers are then forked from this process where the platform can, so they
-    start with the kit and its compiled kernels loaded instead of importing and loading them (about a
-    second of CPU each); the console, whose process runs a live run and a web server's threads,
-    starts fresh ones.
-    """
-    if scheduler:
-        try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError, ValueError) as exc:
-            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-            raise StudyError(f"--scheduler {scheduler}: cannot reach a Dask scheduler ({first})") from None
-        with client:
-            yield client
-        return
-    n = workers or os.cpu_count() or 1
-    if warm is not None:
-        _quiet(warm_up)(warm)
-    method = "fork" if fork and "fork" in multiprocessing.get_all_start_methods() else "spawn"
-    # worker processes start slowly on a loaded machine: give their handshakes minutes, not seconds;
-    # the cluster's own logs stay quiet (a cancelled task or a closing heartbeat is not the user's error)
-    with dask.config.set({"distributed.comm.timeouts.connect": "180s", "distributed.comm.timeouts.tcp": "180s",
-                          "distributed.worker.multiprocessing-method": method}), ExitStack() as stack:
-        with _ctrl_c_deferred():  # a cluster interrupted half-built cannot close cleanly: let it finish starting
-            cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                       dashboard_address=":0", silence_logs=logging.CRITICAL,
-                                                       preload=[WORKER_SETUP]))
-            client = stack.enter_context(Client(cluster, timeout="180s"))
-        yield client
-
-
-@contextmanager
-def _ctrl_c_deferred() -> Iterator[None]:
-    """Hold a Ctrl-C that arrives inside the block and raise it (KeyboardInterrupt) once the block is done.
-
-    Only the main thread receives signals; elsewhere (the console's study thread) this does nothing.
-    """
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    caught: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda number, _frame: caught.append(number))
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-    if caught:
-        raise KeyboardInterrupt
-
-
-def _quiet(func: Callable[[StudySpec], None]) -> Callable[[StudySpec], None]:
-    """`func`, with any failure left to the runs themselves (each reports its own as a row)."""
-    def call(spec: StudySpec) -> None:
-        try:
-            func(spec)
-        except Exception:  # a warm-up that fails costs nothing: each run reports its own failure as a row
-            return
-
-    return call
 
 
 def batch_size(points: int, workers: int) -> int:

@@ -14,7 +14,8 @@ from distributed import Client
 
 from cdm_console.cli import main
 from cdm_console.studies import store
-from cdm_console.studies.engine import dask_client, run_study
+from cdm_console.studies.cluster import dask_client
+from cdm_console.studies.engine import run_study
 from cdm_console.studies.spec import validated
 
 from .conftest import TINY_GRID, results

@@ -48,7 +48,7 @@ def test_ctrl_c_keeps_rows_and_resume_finishes(root: Path) -> None:
 
 def test_ctrl_c_while_the_cluster_starts_is_held_until_it_is_up() -> None:
     """A LocalCluster interrupted half-built cannot close cleanly: Ctrl-C there is raised once the block is done."""
-    from cdm_console.studies.engine import _ctrl_c_deferred
+    from cdm_console.studies.cluster import _ctrl_c_deferred
 
     reached_end = False
     try:
