@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import Any
 
 from cdm_console import __version__
-from cdm_console.model.robot_file import RobotFileError
 from cdm_console.params import ParamError, parse_assignments
 from cdm_console.registry import check_plugins, get_kit, robot_choices
 from cdm_console.resources import SESSIONS_HELP
@@ -236,7 +235,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if note:
             print(f"cdm-console: {note}", file=sys.stderr)
         return args.func(args)
-    except (ParamError, RobotFileError, ValueError, FileExistsError, FileNotFoundError) as exc:
+    except (ParamError, ValueError, FileExistsError, FileNotFoundError) as exc:  # RobotFileError is a ValueError
         print(f"cdm-console: error: {exc}", file=sys.stderr)
         return 2
     except Exception as exc:  # a bug, not a refusal: still one line, the traceback on request

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import cache
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -97,8 +98,10 @@ def _load(entry: metadata.EntryPoint) -> Any:
         return None
 
 
-def _entries(group: str) -> list[metadata.EntryPoint]:
-    return sorted(metadata.entry_points(group=group), key=lambda e: e.name)
+@cache
+def _entries(group: str) -> tuple[metadata.EntryPoint, ...]:
+    """The group's entry points by name; scanned once a process (each scan reads every installed distribution)."""
+    return tuple(sorted(metadata.entry_points(group=group), key=lambda e: e.name))
 
 
 def check_kit(kit: Any, name: str) -> None:

@@ -12,11 +12,11 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from cdm_console.claims.ledger import Claim, ClaimsError, load_claims
 from cdm_console.registry import KITS, get_kit, robot_choices, robot_names
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # the ledger reads robot files (PyYAML, pydantic): loaded by the handlers, not by --help
     from cdm_console.claims.evaluate import ClaimResult
+    from cdm_console.claims.ledger import Claim
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,6 +46,7 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
     if path is None:
         return ()
     from cdm_console.claims.evaluate import check_against  # the check expressions: only when claims are read
+    from cdm_console.claims.ledger import load_claims
     from cdm_console.claims.robot_values import resolve
     from cdm_console.model.robot_file import load_yaml
 
@@ -57,6 +58,8 @@ def kit_claims(kit: Any) -> tuple[Claim, ...]:
 
 def with_paper_number(claim: Claim, kit: Any, where: str) -> Claim:
     """A claim with a `value` and no `paper` takes the paper's number from the experiment's table (one home)."""
+    from cdm_console.claims.ledger import ClaimsError
+
     if claim.paper is not None or claim.value is None:
         return claim
     ref = claim.value.refs[0]
@@ -80,6 +83,8 @@ def check_robot(robot: str, *, workers: int = 2, progress: Any = "print") -> lis
 
 def cmd_claims(args: argparse.Namespace) -> int:
     """Run the ledgers and print them; failing claims are results, not errors (exit 0)."""
+    from cdm_console.claims.ledger import ClaimsError
+
     if args.workers < 1:
         raise ClaimsError(f"--workers: expected at least 1, got {args.workers}")
     output = []

@@ -11,11 +11,13 @@ import argparse
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from cdm_console.sessions.compare import compare, format_comparison
 from cdm_console.sessions.exporters import EXPORTERS, export
-from cdm_console.sessions.session import Session, change_line, list_sessions, load_session
 from cdm_console.sessions.store import SessionError, remove_session, sessions_root
+
+if TYPE_CHECKING:  # numpy and the session reader load with a command that reads a session, not with --help
+    from cdm_console.sessions.session import Session
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -73,6 +75,8 @@ def _status(session: Session) -> str:
 
 def cmd_list(args: argparse.Namespace) -> int:
     """Print one line per stored session."""
+    from cdm_console.sessions.session import list_sessions
+
     sessions = list_sessions()
     if not sessions:
         print(f"no sessions in {sessions_root()}")
@@ -90,6 +94,8 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_show(args: argparse.Namespace) -> int:
     """Print one session's setup, columns, parameters, live changes and metrics."""
+    from cdm_console.sessions.session import change_line, load_session
+
     s = load_session(args.name)
     m = s.meta
     print(f"session {s.name} ({_status(s)}{', ended by ' + m['ended_by'] if m.get('ended_by') else ''})")
@@ -119,6 +125,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     """Write the session (or the window --from..--to) as CSV or MCAP."""
     if args.t_from is not None and args.t_to is not None and args.t_from > args.t_to:
         raise ValueError(f"--from {args.t_from:g} is after --to {args.t_to:g}")
+    from cdm_console.sessions.session import load_session
+
     session = load_session(args.name)
     count = export(session, args.format, args.out, t_from=args.t_from, t_to=args.t_to)
     what = "rows" if args.format == "csv" else "messages"
@@ -128,6 +136,9 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Print how sessions A and B differ."""
+    from cdm_console.sessions.compare import compare, format_comparison
+    from cdm_console.sessions.session import load_session
+
     print(format_comparison(compare(load_session(args.a), load_session(args.b))))
     return 0
 
@@ -141,6 +152,7 @@ def cmd_rm(args: argparse.Namespace) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the HTML report of one or more sessions."""
     from cdm_console.sessions.report import write_report  # matplotlib only when reporting
+    from cdm_console.sessions.session import load_session
 
     index = write_report([load_session(n) for n in args.names], args.out)
     print(f"wrote {index}")

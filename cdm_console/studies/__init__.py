@@ -5,3 +5,16 @@ A study is a base run plus the points to run it at; each point is run by a pure 
 (parameters, metrics, sufficient-condition checks, status and reason) lands in
 `sessions/studies/<name>/rows.parquet`.
 """
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from cdm_console.sessions.store import sessions_root
+
+__all__ = ["studies_root"]
+
+
+def studies_root(root: str | Path | None = None) -> Path:
+    """The folder holding every study (here, not in `store`, so that `--help` names it without numpy)."""
+    return sessions_root(root) / "studies"

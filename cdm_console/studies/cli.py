@@ -9,31 +9,20 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import yaml
-
-from cdm_console.model.robot_file import load_yaml
 from cdm_console.params import parse_assignments
 from cdm_console.registry import robot_choices
-from cdm_console.studies import store
-from cdm_console.studies.spec import (
-    Axis,
-    StudyError,
-    StudySpec,
-    Tuning,
-    parse_axis,
-    parse_gain,
-    spec_from_dict,
-    validated,
-)
-from cdm_console.studies.summary import summarise
+from cdm_console.studies import studies_root
+
+if TYPE_CHECKING:  # the spec and store need numpy, pydantic and PyYAML: loaded by the handlers, not by --help
+    from cdm_console.studies.spec import StudySpec
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add `study` and its commands to the `cdm-console` argument parser."""
     parser = subparsers.add_parser("study", help="grids, Monte-Carlo draws and gain tuning on a Dask cluster",
-                                   description=f"Studies live in {store.studies_root()}.")
+                                   description=f"Studies live in {studies_root()}.")
     commands = parser.add_subparsers(dest="study_command", required=True, metavar="COMMAND")
     grid = commands.add_parser("grid", help="run every combination of 1-3 parameters' values")
     grid.add_argument("--vary", action="append", default=[], metavar="NAME=START:STOP:COUNT",
@@ -96,6 +85,8 @@ def _add_base_args(parser: argparse.ArgumentParser) -> None:
 
 def spec_from_args(args: argparse.Namespace) -> StudySpec:
     """The spec the `grid`, `mc` or `tune` flags declare."""
+    from cdm_console.studies.spec import Axis, StudySpec, Tuning, parse_axis, parse_gain, spec_from_dict
+
     data: dict[str, Any] = {"name": args.name, "kind": args.study_command, "robot": args.robot,
                             "experiment": args.experiment, "controller": args.controller,
                             "calibration": args.calibration, "base": parse_assignments(args.assignments),
@@ -114,23 +105,34 @@ def spec_from_args(args: argparse.Namespace) -> StudySpec:
 
 def cmd_new(args: argparse.Namespace) -> int:
     """Declare a study from flags and run it."""
+    from cdm_console.studies.spec import validated
+
     return _run(validated(spec_from_args(args)), args)
 
 
 def cmd_file(args: argparse.Namespace) -> int:
     """Run the study a YAML file declares."""
+    from cdm_console.model.robot_file import load_yaml
+    from cdm_console.studies.spec import StudyError, spec_from_dict, validated
+
     data = load_yaml(args.file, StudyError)  # the robot-file rules: YAML 1.2 numbers, duplicate keys refused
     return _run(validated(spec_from_dict(data, str(args.file))), args)
 
 
 def cmd_resume(args: argparse.Namespace) -> int:
     """Run the missing rows of a stored study."""
+    from cdm_console.studies import store
+    from cdm_console.studies.spec import validated
+
     return _run(validated(store.load_spec(args.name)), args)
 
 
 def _run(spec: StudySpec, args: argparse.Namespace) -> int:
+    from cdm_console.studies import store
     from cdm_console.studies.engine import StudyInterrupted, dask_client, prepare, run_study
     from cdm_console.studies.progress import ProgressBar
+    from cdm_console.studies.spec import StudyError
+    from cdm_console.studies.summary import summarise
 
     if args.workers is not None and args.workers < 1:
         raise StudyError(f"--workers: expected at least 1, got {args.workers}")
@@ -156,6 +158,8 @@ def _run(spec: StudySpec, args: argparse.Namespace) -> int:
 
 def cmd_list(args: argparse.Namespace) -> int:
     """One line per stored study."""
+    from cdm_console.studies import store
+
     for name in store.study_names():
         spec = store.load_spec(name)
         rows = store.load_rows(name)
@@ -166,6 +170,11 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_show(args: argparse.Namespace) -> int:
     """The spec and the summary."""
+    import yaml
+
+    from cdm_console.studies import store
+    from cdm_console.studies.summary import summarise
+
     spec = store.load_spec(args.name)
     print(yaml.safe_dump(spec.to_dict(), sort_keys=False).rstrip())
     print("\n".join(summarise(spec, store.load_rows(args.name)).lines(spec)))
@@ -176,6 +185,9 @@ def cmd_export(args: argparse.Namespace) -> int:
     """Rows as CSV or Parquet."""
     import pyarrow.csv as pacsv
     import pyarrow.parquet as pq
+
+    from cdm_console.studies import store
+    from cdm_console.studies.spec import StudyError
 
     path = store.existing_study_dir(args.name) / store.ROWS_FILE
     if not path.is_file():
@@ -191,6 +203,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_rm(args: argparse.Namespace) -> int:
     """Delete a study."""
+    from cdm_console.studies import store
+
     print(f"removed {store.remove_study(args.name)}")
     return 0
 
@@ -205,8 +219,11 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     """Write one PNG: a study's first report figure, or Monte-Carlo studies' histograms of --metric overlaid."""
+    from cdm_console.studies import store
     from cdm_console.studies.plots import overlaid_histograms
     from cdm_console.studies.report import figures, paper_values
+    from cdm_console.studies.spec import StudyError
+    from cdm_console.studies.summary import summarise
 
     studies = [(store.load_spec(n), store.load_rows(n)) for n in args.names]
     if len(studies) == 1 and not args.metric:

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from cdm_console.model.robot_file import load_yaml
-from cdm_console.sessions.store import sessions_root
+from cdm_console.studies import studies_root
 from cdm_console.studies.spec import StudyError, StudySpec, check_name, spec_from_dict
 
 if TYPE_CHECKING:
@@ -28,11 +28,6 @@ ROWS_FILE = "rows.parquet"
 #: The study's recorded sessions (one per run, on request): a sessions root of their own, so that
 #: `CDM_CONSOLE_SESSIONS=<study folder>/sessions cdm-console sessions ...` lists, replays and exports them.
 SESSIONS_DIR = "sessions"
-
-
-def studies_root(root: str | Path | None = None) -> Path:
-    """The folder holding every study."""
-    return sessions_root(root) / "studies"
 
 
 def study_dir(name: str, root: str | Path | None = None) -> Path:
