@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import json
+import os
+import py_compile
+from pathlib import Path
 
 import numpy as np
 
-from cdm_console.bench.command import target_lines
+from cdm_console.bench.command import stale_bytecode, target_lines
 from cdm_console.sim.recorder import Recorder
 
 
@@ -39,3 +42,15 @@ def test_recorder_views_are_the_rows_without_a_copy() -> None:
     views = recorder.views()
     assert np.array_equal(views["x"], [0.0, 1.0, 4.0]) and np.array_equal(views["t"], recorder.rows()["t"])
     assert np.shares_memory(views["x"], recorder.data)
+
+
+def test_bench_names_modules_without_cached_bytecode(tmp_path: Path) -> None:
+    """A source with no .pyc, or one edited after its .pyc, is reported; a freshly compiled one is not."""
+    source = tmp_path / "module.py"
+    source.write_text("X = 1\n")
+    assert stale_bytecode([source]) == [source]
+    py_compile.compile(str(source))
+    assert stale_bytecode([source]) == []
+    later = source.stat().st_mtime + 10
+    os.utime(source, (later, later))
+    assert stale_bytecode([source]) == [source]

@@ -9,6 +9,7 @@ wall time and peak memory. CPU times are shown because a shared machine inflates
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
@@ -16,6 +17,8 @@ import resource
 import subprocess
 import sys
 import time
+from collections.abc import Iterable
+from pathlib import Path
 from typing import Any
 
 from cdm_console.registry import get_kit, robot_names
@@ -26,6 +29,29 @@ from cdm_console.sim.runner import run_to_end
 def _machine() -> str:
     load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
     return f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}, load average {load}"
+
+
+def stale_bytecode(sources: Iterable[Path]) -> list[Path]:
+    """The sources with no up-to-date .pyc: each process that imports one compiles it from source."""
+    stale = []
+    for source in sources:
+        cached = Path(importlib.util.cache_from_source(str(source)))
+        if not cached.is_file() or cached.stat().st_mtime < source.stat().st_mtime:
+            stale.append(source)
+    return stale
+
+
+def _bytecode() -> str:
+    """Whether the package's loaded modules have cached bytecode (PYTHONDONTWRITEBYTECODE with an editable
+    checkout leaves none, and every process then compiles ~70 modules: ~0.1 s of a LIMS run)."""
+    loaded = [Path(m.__file__) for name, m in list(sys.modules.items())
+              if name.split(".")[0] == "cdm_console" and getattr(m, "__file__", None)]
+    stale = stale_bytecode(loaded)
+    if not stale:
+        return f"bytecode: cached for all {len(loaded)} loaded package modules"
+    folder = Path(__file__).resolve().parents[1]
+    return (f"bytecode: NOT cached for {len(stale)} of {len(loaded)} loaded package modules (every process compiles "
+            f"them from source; `python -m compileall -q {folder}` once, with PYTHONDONTWRITEBYTECODE unset)")
 
 
 #: Run a module as __main__ and report the process's own peak memory (VmHWM: reset at exec, unlike
@@ -82,6 +108,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(f"machine: {_machine()}")
     for robot in robots:
         print(_warm_up(robot))
+    print(_bytecode())
     print(f"\n{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x RT':>8s} "
           f"{'CPU s':>7s} {'x RT CPU':>9s}")
     exp1_loop: tuple[float, float, float] | None = None
