@@ -1,7 +1,8 @@
 """Studies: declared sets of runs of one robot kit (grids, Monte-Carlo draws, tuning) on a Dask cluster.
 
 A study is a base run plus the points to run it at; each point is run by a pure function of
-(robot, experiment, controller, calibration, parameter values) on any Dask worker, and its row
-(parameters, metrics, sufficient-condition checks, status and reason) lands in
-`sessions/studies/<name>/rows.parquet`.
+(robot file contents, experiment, controller, calibration, parameter values) on any Dask worker
+(`evaluate`; the cluster from `cluster`, the study's course in `engine`), and its row (parameters,
+metrics, sufficient-condition checks, status and reason, and on request its recorded session)
+lands in `sessions/studies/<name>/`.
 """
