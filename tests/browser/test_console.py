@@ -186,7 +186,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     assert error_deg.max() > 3.0, f"θ stayed within {error_deg.max():.2f}° of θ_d"
     # σ is held at τ_m; τ̂ (the cables' torque) follows it through the drive's position loop, so a
     # pull faster than that loop lags puts τ̂ slightly out (0.4 % once at load 11), as in Exp 4 at
-    # τ_m = 3 N·m; without the bound a 150 px pull takes it far beyond.
+    # τ_m = 3 N·m.
     assert np.abs(rows["measurement.tau_hat"]).max() <= 5.0 * 1.05, "|τ̂| left the bound τ_m = 5 N·m"
 
     # A gain that makes the cable loop diverge: the run stops itself and says why; the page lives on.
