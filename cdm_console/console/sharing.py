@@ -18,6 +18,7 @@ import viser
 from cdm_console.console import viser_hooks
 from cdm_console.console.access import OPERATOR, AccessControl
 from cdm_console.console.audit import Actor, AuditLog, control_action
+from cdm_console.console.client_values import value_fits
 
 READ_ONLY_MESSAGES = frozenset(
     {"ViewerCameraMessage", "GetRenderResponseMessage", "LocalStorageGetItemResponseMessage"})
@@ -88,7 +89,7 @@ class Sharing:
         """Whether a client's message may reach the shared GUI and scene; audits what a steering tab does."""
         kind = type(message).__name__
         steers = self.role(client_id) == OPERATOR
-        if kind in NEVER_ACCEPTED or not (steers or kind in READ_ONLY_MESSAGES):
+        if kind in NEVER_ACCEPTED or not (steers or kind in READ_ONLY_MESSAGES) or not self._well_formed(message):
             self._refuse(client_id, message)
             return False
         if steers:
@@ -96,6 +97,16 @@ class Sharing:
             if action is not None:
                 self.audit.record(self.actor(client_id), action)
         return True
+
+    def _well_formed(self, message: Any) -> bool:
+        """A GUI update is what a browser sends: only a value, of the widget's own kind (client_values)."""
+        if type(message).__name__ != "GuiUpdateMessage":
+            return True
+        assert self.server is not None
+        if set(message.updates) != {"value"}:
+            return False
+        handle = viser_hooks.gui_handle(self.server, message.uuid)
+        return handle is None or value_fits(handle.value, message.updates["value"])
 
     def _refuse(self, client_id: int, message: Any) -> None:
         """Count a dropped message; audit the attempt (rate-limited per tab) when it was a control."""
