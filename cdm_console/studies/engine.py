@@ -57,7 +57,10 @@ def batch_size(points: int, workers: int) -> int:
 
 
 def prepare(spec: StudySpec, root: str | Path | None = None) -> dict[int, dict[str, Any]]:
-    """Stored rows of an earlier start of the same study (empty for a new one); refuse a different spec."""
+    """Stored rows of an earlier start of the same study (empty for a new one); refuse a different spec,
+    or a calibration that every run would fail to load."""
+    if spec.calibration != "none":
+        check_calibration(spec)
     folder = study_dir(spec.name, root)
     if (folder / SPEC_FILE).is_file():
         stored = validated(load_spec(spec.name, root))
@@ -66,6 +69,17 @@ def prepare(spec: StudySpec, root: str | Path | None = None) -> dict[int, dict[s
                              f"`cdm-console study rm {spec.name}` first")
         return {r["run"]: r for r in load_rows(spec.name, root)}
     return {}
+
+
+def check_calibration(spec: StudySpec) -> None:
+    """Build the base run once: a calibration that is unknown or not saved is one refusal, not a failed row each."""
+    from cdm_console.registry import get_kit
+
+    try:
+        get_kit(spec.robot).build(spec.experiment, spec.controller, overrides=dict(spec.base),
+                                  calibration=spec.calibration)
+    except ValueError as exc:
+        raise StudyError(f"calibration: {spec.calibration!r} cannot be used: {exc}") from None
 
 
 def check_metric_names(spec: StudySpec, row: dict[str, Any]) -> None:

@@ -30,6 +30,8 @@ BASE = ["study", "grid", "--name", "s", "--experiment", "exp2", "--quiet"]
     (["study", "mc", "--name", "m", "--draws", "0"], "draws: expected at least 1"),
     ([*BASE, "--vary", "tau_m=2:8:3", "--constraint", "mae_deg ~ 3"], "constraint 'mae_deg ~ 3'"),
     ([*BASE, "--vary", "tau_m=2:8:3", "--scheduler", "tcp://127.0.0.1:9"], "cannot reach a Dask scheduler"),
+    ([*BASE, "--vary", "tau_m=2:8:3", "--calibration", "latest"], "no calibration saved for lims_elbow"),
+    ([*BASE, "--vary", "tau_m=2:8:3", "--calibration", "nope"], "calibration: 'nope' cannot be used"),
 ])
 def test_refused_in_one_line_and_nothing_written(argv: list[str], expected: str, root: Path,
                                                  capsys: pytest.CaptureFixture[str]) -> None:
