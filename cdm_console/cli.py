@@ -271,9 +271,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
-    for problem in check_plugins():
-        print(f"cdm-console: {problem}", file=sys.stderr)
     try:
+        for problem in check_plugins():
+            print(f"cdm-console: {problem}", file=sys.stderr)
         note = clean_leftovers()
         if note:
             print(f"cdm-console: {note}", file=sys.stderr)
@@ -281,6 +281,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ParamError, ValueError, FileExistsError, FileNotFoundError) as exc:  # RobotFileError is a ValueError
         print(f"cdm-console: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # a Ctrl-C that no command handled (e.g. during start-up): one line, not a traceback
+        print("cdm-console: interrupted", file=sys.stderr)
+        return 130
     except Exception as exc:  # a bug, not a refusal: still one line, the traceback on request
         if os.environ.get(DEBUG_ENV):
             raise
