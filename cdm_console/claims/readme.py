@@ -7,6 +7,7 @@ its `why`, and (for the robots whose runs the tests make anyway) that the verdic
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 from typing import Any
@@ -72,18 +73,30 @@ def write(path: Path, results: dict[str, list[ClaimResult]], titles: dict[str, s
     path.write_text(text.replace(old, render(results, titles)), encoding="utf-8")
 
 
-def stale(readme: str, results: list[ClaimResult]) -> list[str]:
-    """Claims whose README row disagrees with a run of the ledger (verdict or sim number), one line each."""
+def stale(readme: str, results: list[ClaimResult], tolerance: tuple[float, float] = (0.0, 0.0)) -> list[str]:
+    """Claims whose README row disagrees with a run of the ledger (verdict, or sim number beyond
+    `tolerance`: relative, absolute, for runs whose numbers move between machines), one line each."""
     found = rows(readme)
     lines = []
     for result in results:
         row = found.get(result.claim.id)
         sim = cell(_shown(result))
         verdict = "holds" if result.holds else "fails"
-        if row is None or (row["verdict"], row["sim"]) != (verdict, sim):
+        if row is None or row["verdict"] != verdict or not _same_number(row["sim"], sim, tolerance):
             was = "missing" if row is None else f"{row['verdict']} {row['sim']}"
             lines.append(f"{result.claim.id}: README {was}, run {verdict} {sim}")
     return lines
+
+
+def _same_number(shown: str, run: str, tolerance: tuple[float, float]) -> bool:
+    """The README's cell and the run's cell say the same, numbers within `tolerance` (relative, absolute)."""
+    if shown == run:
+        return True
+    try:
+        a, b = float(shown), float(run)
+    except ValueError:
+        return False
+    return math.isclose(a, b, rel_tol=tolerance[0], abs_tol=tolerance[1])
 
 
 ROUND_OFF = 1e-12

@@ -145,5 +145,7 @@ def test_the_readme_reports_the_charging_claims_as_they_run() -> None:
         sim = finished_run(run_ref.controller, **run_ref.overrides)
         metrics[run_ref] = {**sim.metrics(), "health": "ok"}
     readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
-    assert stale(readme, [judge(claim, metrics) for claim in claims]) == [], \
+    # the charging runs move by up to 0.9 % (1.4e-4 absolute on a rise that is round-off) between
+    # BLAS kernels (tests/golden/test_golden.py); the README is stale only beyond that, or in a verdict
+    assert stale(readme, [judge(claim, metrics) for claim in claims], tolerance=(3e-2, 1e-3)) == [], \
         "README is stale: run cdm-console claims --write-readme README.md"
