@@ -92,6 +92,12 @@ def cmd_claims(args: argparse.Namespace) -> int:
     if args.write_readme:
         if args.robot:
             raise ClaimsError("--write-readme: the README lists every shipped robot's claims; leave out --robot")
+        from cdm_console.claims import readme
+
+        try:
+            readme.check_target(args.write_readme)
+        except ValueError as error:
+            raise ClaimsError(f"--write-readme: {error}") from None
         robots = shipped_robots()
     everything = {}
     for robot in robots:
@@ -106,8 +112,6 @@ def cmd_claims(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(output))
     if args.write_readme:
-        from cdm_console.claims import readme
-
         readme.write(args.write_readme, everything, {robot: get_kit(robot).title for robot in robots})
     return 0
 

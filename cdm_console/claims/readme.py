@@ -8,6 +8,7 @@ its `why`, and (for the robots whose runs the tests make anyway) that the verdic
 from __future__ import annotations
 
 import math
+import os
 import re
 from pathlib import Path
 from typing import Any
@@ -64,13 +65,25 @@ def rows(readme: str) -> dict[str, dict[str, str]]:
     return found
 
 
-def write(path: Path, results: dict[str, list[ClaimResult]], titles: dict[str, str]) -> None:
-    """Replace the section in the README at `path` (the markers must be there)."""
-    text = path.read_text(encoding="utf-8")
-    old = section(text)
-    if not old:
+def check_target(path: Path) -> str:
+    """The README text at `path`, refused in one line (before any claim runs) when it cannot be
+    read as UTF-8, cannot be written, or lacks the section's markers."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: cannot read it as a UTF-8 README ({getattr(error, 'strerror', None) or error})") \
+            from None
+    if not os.access(path, os.W_OK):
+        raise ValueError(f"{path}: not writable")
+    if not section(text):
         raise ValueError(f"{path}: no claims section; expected the lines {BEGIN!r} and {END!r}")
-    path.write_text(text.replace(old, render(results, titles)), encoding="utf-8")
+    return text
+
+
+def write(path: Path, results: dict[str, list[ClaimResult]], titles: dict[str, str]) -> None:
+    """Replace the section in the README at `path` (checked by `check_target`)."""
+    text = check_target(path)
+    path.write_text(text.replace(section(text), render(results, titles)), encoding="utf-8")
 
 
 def stale(readme: str, results: list[ClaimResult], tolerance: tuple[float, float] = (0.0, 0.0)) -> list[str]:
