@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-SHOWN_SPAN = (0.1, 1e4)
+SHOWN_SPAN = (0.1, 1e3)
 """Shown y spans (after offset and power of ten) whose ticks read well with three decimals."""
 SHOWN_LEVEL = 1e4
 """Largest |shown value| before an offset is taken out (longer labels do not fit the axis)."""
@@ -39,10 +39,10 @@ class AxisView:
         return (values - self.offset) / 10.0 ** self.exponent
 
     def title(self, title: str, unit: str) -> str:
-        """'θ̃ [10⁻³ deg]', 'q − 0.785 [rad]', or the plain 'title [unit]'."""
+        """'θ̃ [10⁻³ deg]', 'q − 0.785 [rad]', or the plain 'title [unit]'; a dimensionless '-' goes with a scale."""
         name = f"{title} − {self.offset:g}" if self.offset else title
         scale = f"10{str(self.exponent).translate(_SUPERSCRIPT)}" if self.exponent else ""
-        inside = " ".join(part for part in (scale, unit) if part)
+        inside = " ".join(part for part in (scale, "" if scale and unit == "-" else unit) if part)
         return f"{name} [{inside}]" if inside else name
 
 

@@ -79,7 +79,7 @@ def main() -> None:
             seen = page.evaluate("() => [window.__raf, window.__gauge, window.__plot]")
             browser_rates = [count / wall for count in seen]
             open_tab(page, "Tune")
-            thumb, _ = slider(page, "τ_m — joint-torque bound [N·m]")
+            thumb = slider(page, "τ_m — joint-torque bound [N·m]")
             widgets = app.tune.widgets
             assert widgets is not None and app.runtime.sim is not None
             received: list[float] = []

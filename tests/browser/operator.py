@@ -67,10 +67,22 @@ def widget_id(page: Page, label: str) -> str:
     return value
 
 
-def slider(page: Page, label: str) -> tuple[Locator, Locator]:
-    """(the slider's thumb, its typed-value box) for a slider label such as 'τ_m — joint-torque bound [N·m]'."""
-    uid = widget_id(page, label)
-    return page.locator(f'[id="{uid}"] [role=slider]'), page.locator(f'[id="{uid}"] ~ div input')
+def slider(page: Page, label: str) -> Locator:
+    """The thumb of a slider labelled e.g. 'τ_m — joint-torque bound [N·m]' (its number box is hidden)."""
+    return page.locator(f'[id="{widget_id(page, label)}"] [role=slider]')
+
+
+def shown_value(thumb: Locator) -> str:
+    """The value a slider shows on its thumb (what the page draws there, not the server's)."""
+    return thumb.evaluate("e => getComputedStyle(e, '::after').content.replace(/^\"|\"$/g, '')")
+
+
+def type_value(page: Page, label: str, text: str) -> None:
+    """Type `text` for the parameter labelled `label` in the Tune tab's "Type a value" and press Enter."""
+    choose(page, "Type for", label)
+    box = text_box(page, "Typed value")
+    box.fill(text)
+    box.press("Enter")
 
 
 def text_box(page: Page, label: str) -> Locator:

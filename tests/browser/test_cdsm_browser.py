@@ -15,7 +15,17 @@ from playwright.sync_api import Page
 
 from cdm_console.console.app import ConsoleApp
 
-from .operator import choose, clear_notifications, client_of, open_tab, project, slider, view_when
+from .operator import (
+    choose,
+    clear_notifications,
+    client_of,
+    open_tab,
+    project,
+    shown_value,
+    slider,
+    type_value,
+    view_when,
+)
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -51,9 +61,9 @@ def test_researcher_runs_the_cdsm_charging_path(console: ConsoleApp, page: Page,
     choose(page, "Controller", "theorem2")
     wait_for(lambda: _running(console, "cdsm_3dof", "theorem2"), timeout_s=60)
     open_tab(page, "Tune")
-    _, typed = slider(page, "ε₂ — robust-term layer [log₁₀]")  # ε₂ spans six decades: its slider moves in them
-    typed.fill("-1.3")
-    typed.press("Enter")
+    eps2 = "ε₂ — robust-term layer [log₁₀]"  # ε₂ spans six decades: its slider moves in them
+    type_value(page, eps2, f"{10 ** -1.3:.6g}")  # typed in its unit, shown on the slider as its exponent
+    wait_for(lambda: shown_value(slider(page, eps2)) == "-1.3")
     wait_for(lambda: console.runtime.sim.high.gains["eps2"] == pytest.approx(10 ** -1.3, rel=1e-3))
     sees(page, "uncertainty bound estimate")  # the vs_hat plot of Theorem 2
 

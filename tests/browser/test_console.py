@@ -29,8 +29,10 @@ from .operator import (
     open_tab,
     project,
     pull,
+    shown_value,
     slider,
     text_box,
+    type_value,
     view_when,
 )
 
@@ -84,8 +86,9 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
 
     # τ_m: move the slider with the keyboard, then type a value; the run uses the new bound.
     open_tab(page, "Tune")
-    thumb, box = slider(page, "τ_m — joint-torque bound [N·m]")
-    box.hover()  # hovering the control shows its range and code name (as the tab's intro says)
+    tau_m = "τ_m — joint-torque bound [N·m]"
+    thumb = slider(page, tau_m)
+    thumb.hover()  # hovering the control shows its range and code name (as the tab's intro says)
     sees(page, "Code name tau_m (CLI: --set tau_m=…)")
     thumb.focus()
     for _ in range(5):
@@ -93,23 +96,19 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == pytest.approx(14.3))
     wait_for(lambda: runtime.sim is not None and runtime.sim.record()["command.tau_m"][-1] == pytest.approx(14.3))
     sees(page, "[-14.30, +14.30]")
-    box.fill("5")
-    box.press("Enter")
+    wait_for(lambda: shown_value(thumb) == "14.3")  # the value is written on the thumb
+    type_value(page, tau_m, "5")
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0)
     sees(page, "[-5.00, +5.00]")
     page.screenshot(path=screenshots / "console-tune.png")
 
-    # An out-of-range typed value is refused with the range, and nothing changes — also when the
-    # operator tabs away at once (the box then clamps to the slider's maximum on its own).
-    box.fill("99")
-    box.press("Tab")
+    # An out-of-range typed value is refused with the range, and nothing changes.
+    type_value(page, tau_m, "99")
     sees(page, "tau_m = 99 is out of range [0.5, 20] N·m")
-    wait_for(lambda: box.input_value() == "5")
+    wait_for(lambda: shown_value(thumb) == "5")
     assert runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0
 
     # Typed as text ("Type a value"), garbage is refused quoting what was typed; a number applies.
-    tau_m = "τ_m — joint-torque bound [N·m]"
-    choose(page, "Type for", tau_m)
     typed = text_box(page, "Typed value")
     for garbage in ("1e308", "5,5", "abc", "NaN", ""):
         typed.fill(garbage)
@@ -119,7 +118,7 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     typed.fill("7.5")
     typed.press("Enter")
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 7.5)
-    wait_for(lambda: box.input_value() == "7.5")  # the slider's box follows
+    wait_for(lambda: shown_value(thumb) == "7.5")  # the slider follows
     typed.fill("5")
     page.get_by_role("button", name="Set").click()
     wait_for(lambda: runtime.sim is not None and runtime.sim.params["tau_m"] == 5.0)
@@ -195,9 +194,9 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     page.get_by_role("button", name="Reset").click()  # (the dragged run may have reached its end by now)
     wait_for(lambda: runtime.status().t < 5.0 and not runtime.status().finished)
     open_tab(page, "Tune")
-    _, k2 = slider(page, "K₂ — cable-loop velocity gain [N·m·s/rad]")
-    k2.fill("0")
-    k2.press("Enter")
+    k2_label = "K₂ — cable-loop velocity gain [N·m·s/rad]"
+    k2 = slider(page, k2_label)
+    type_value(page, k2_label, "0")
     wait_for(lambda: "diverged" in runtime.status().fault)
     open_tab(page, "Status")
     sees(page, "Stopped")
@@ -205,10 +204,10 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     sees(page, "It followed K₂ — cable-loop velocity gain = 0.0")  # the notice names the change before it
     # Restore K₂ (Reset alone would keep the bad gain), then start again.
     open_tab(page, "Tune")
-    choose(page, "Restore", "K₂ — cable-loop velocity gain [N·m·s/rad]")
+    choose(page, "Restore", k2_label)
     page.get_by_role("button", name="Restore defaults").click()
     wait_for(lambda: console.tune.widgets is not None and console.tune.widgets.values["K2"] == 1.06)
-    wait_for(lambda: k2.input_value() == "1.06")
+    wait_for(lambda: shown_value(k2) == "1.06")
     open_tab(page, "Run")
     page.get_by_role("button", name="Reset").click()
     wait_for(lambda: not runtime.status().fault)

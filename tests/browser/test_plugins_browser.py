@@ -14,7 +14,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from cdm_console.console.app import ConsoleApp
 
-from .operator import choose, open_tab, slider, view_when
+from .operator import choose, open_tab, type_value, view_when
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -42,18 +42,12 @@ def _choose_until(page: Page, label: str, option: str, done: Callable[[], bool])
     raise AssertionError(f"could not choose {label} = {option}")
 
 
-def _type(page: Page, label: str, value: str) -> None:
-    _, box = slider(page, label)
-    box.fill(value)
-    box.press("Enter")
-
-
 def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: ConsoleApp, page: Page) -> None:
     """One tab, as an operator would: the plug-in controller on the LIMS elbow, then the plug-in robot."""
     _choose_until(page, "Controller", "computed_torque", lambda: _running(console, "lims_elbow", "computed_torque"))
     open_tab(page, "Tune")
     sees(page, "computed_torque · exp1")
-    _type(page, "Natural frequency of the nominal error dynamics [rad/s]", "60")
+    type_value(page, "Natural frequency of the nominal error dynamics [rad/s]", "60")
     wait_for(lambda: console.runtime.sim.controller.kp == pytest.approx(3600.0))  # Kp = wn², at the next tick
     t = console.runtime.status().t
     wait_for(lambda: console.runtime.status().t > t + 0.2)  # and the run goes on with it
@@ -71,7 +65,7 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     open_tab(page, "Tune")
     for group in ("joint loop", "cable loop", "trajectory", "plant truth"):
         sees(page, group)
-    _type(page, "K_p1 — gain of joint 1 [N·m/rad]", "80")
+    type_value(page, "K_p1 — gain of joint 1 [N·m/rad]", "80")
     wait_for(lambda: console.runtime.sim.controller.kp[0] == pytest.approx(80.0))
 
     open_tab(page, "Run")  # leave the shared console as the other tests expect it (Loop at end stays on)

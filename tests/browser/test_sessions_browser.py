@@ -82,9 +82,10 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
     app.scene.draw = lambda snapshot, target: (drawn.append(snapshot), original(snapshot, target))
     page.get_by_role("button", name="Load").click()
     expect(page.get_by_text(re.compile("Replaying session browser-run"))).to_be_visible(timeout=20_000)
-    _, speed_box = slider(page, "Speed (×)")
-    speed_box.fill("2")
-    speed_box.press("Enter")
+    speed = slider(page, "Speed (×)")  # its number box is hidden: the keyboard moves it, 0.1 a press
+    speed.focus()
+    for _ in range(10):
+        speed.press("ArrowRight")
     wait_until(lambda: tab.replay is not None and tab.replay.speed == 2.0)
     page.get_by_role("button", name="Play").click()
     wait_until(lambda: replay_time_shown(page) > tab.replay.t_start + 0.5, timeout_s=30)

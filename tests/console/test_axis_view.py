@@ -52,6 +52,17 @@ def test_a_flat_signal_gets_a_range_around_its_value(level: float, expected: tup
     assert view_for(np.linspace(0.0, 1.0, 9), view).flat is None  # and auto range again once it moves
 
 
+def test_a_view_made_for_a_tiny_start_is_left_once_the_signal_grows() -> None:
+    start = view_for(15.0 + np.linspace(0.0, 2e-3, 9), AxisView())  # a run's first samples: θ barely moved
+    assert (start.exponent, start.offset) == (-3, 15.0)
+    grown = view_for(15.0 + np.linspace(0.0, 1.5, 9), start)  # read "θ − 15 [10⁻³ deg]" up to 1,500 before
+    assert grown == AxisView() and max(abs(grown.show(np.array([15.0, 16.5])))) < 1e3
+
+
+def test_a_dimensionless_scale_is_not_followed_by_a_dash() -> None:
+    assert AxisView(-18).title("σ_e1", "-") == "σ_e1 [10⁻¹⁸]" and AxisView().title("σ_e1", "-") == "σ_e1 [-]"
+
+
 def test_nothing_finite_keeps_the_view() -> None:
     view = AxisView(-3)
     assert view_for(np.full(4, np.nan), view) is view

@@ -10,6 +10,7 @@ import viser
 
 from cdm_console.console.colormap import legend_html
 from cdm_console.console.runtime import RunStatus
+from cdm_console.console.slider_value import show_values_on_thumbs
 from cdm_console.sim.simulation import GaugeView, Snapshot
 
 
@@ -68,6 +69,7 @@ class HeaderPanel:
         self._gauges = gui.add_html("")
         self._legend = gui.add_html("")
         self._notice = gui.add_markdown("")
+        self._slider_style = show_values_on_thumbs(gui)
         self._legend_limits: tuple[float, float] | None = None
         self._gauge_text = ""
 

@@ -1,0 +1,71 @@
+"""Typed garbage in the Tune tab is refused quoting it, in whichever box of the page it is typed.
+
+viser's number box beside each slider parses typed text in the browser ("5,5" becomes 55) and
+is hidden: the operator reads each slider's value on its thumb and types exact values in "Type
+a value". Every number box an operator can see or reach with the keyboard is typed into.
+"""
+
+from __future__ import annotations
+
+import pytest
+from playwright.sync_api import Page, expect
+
+from cdm_console.console.app import ConsoleApp
+from cdm_console.console.param_widgets import param_label, to_widget
+
+from .operator import open_tab, slider, text_box
+from .test_console import sees, wait_for
+
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(180)]
+
+GARBAGE = ("1e308", "5,5", "abc", "NaN", "")
+
+NUMBER_BOXES = """() => Array.from(document.querySelectorAll("input.mantine-NumberInput-input")).filter(e => !e.readOnly
+  && !e.disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== "hidden").map(e => e.id)"""
+"""The ids of the number boxes the page shows that accept typing."""
+
+BOXES = ".mantine-Slider-root + .mantine-NumberInput-root input"
+"""viser's number box beside a slider."""
+
+
+THUMBS = """() => Object.fromEntries(Array.from(document.querySelectorAll(".mantine-Slider-root")).map(root => [
+  document.querySelector(`label[for="${root.id}"]`)?.textContent,
+  getComputedStyle(root.querySelector("[role=slider]"), "::after").content.replace(/^"|"$/g, "")]))"""
+"""Each slider's label and the value written on its thumb."""
+
+
+def shows(page: Page, held: dict[str, float]) -> bool:
+    """Whether every slider labelled in `held` shows the value held for it on its thumb."""
+    shown = page.evaluate(THUMBS)
+    return all(label in shown and shown[label] not in ("", "none") and float(shown[label]) == pytest.approx(value)
+               for label, value in held.items())
+
+
+def test_garbage_is_refused_in_every_box_and_sliders_show_their_values(console: ConsoleApp, page: Page) -> None:
+    open_tab(page, "Tune")
+    widgets = console.tune.widgets
+    assert widgets is not None
+    held = {param_label(p): to_widget(p, widgets.values[name])
+            for name, p in widgets.params.items() if p.kind in ("int", "float")}
+    wait_for(lambda: shows(page, held))  # each slider shows the value it holds on its thumb
+    boxes = page.locator(BOXES)
+    assert boxes.count() >= len(held)  # viser made them (Tune and the plot window) ...
+    for k in range(boxes.count()):
+        expect(boxes.nth(k)).to_be_hidden()  # ... and the operator sees none of them
+    thumb = slider(page, "τ_m — joint-torque bound [N·m]")
+    thumb.focus()
+    thumb.press("Tab")  # the keyboard goes on to the next control, not into a hidden box
+    assert page.evaluate("() => document.activeElement.closest('.mantine-NumberInput-root') === null")
+
+    visible_boxes = page.evaluate(NUMBER_BOXES)
+    assert visible_boxes == [], f"number boxes that parse in the browser are shown: {visible_boxes}"
+    typed = text_box(page, "Typed value")
+    label = console.tune.typed.choice.value
+    before = dict(widgets.values)
+    for garbage in GARBAGE:
+        for box in [typed, *(page.locator(f'[id="{uid}"]') for uid in visible_boxes)]:
+            box.fill(garbage)
+            box.press("Enter")
+        sees(page, f'Refused "{garbage}" typed for {label}')
+        assert widgets.values == before and console.runtime.sim.params.as_dict() == before
+    assert shows(page, held)
