@@ -94,7 +94,7 @@ def test_record_replay_scrub_and_download(lims_console: ConsoleApp, browser: Bro
     page.screenshot(path=screenshots / "sessions_replay.png")
 
     # Scrub: click a quarter of the way along the timeline, then three quarters.
-    track = page.locator(f'[id="{widget_id(page, "Time (s)")}"]').bounding_box()
+    track = page.locator(f'[id="{widget_id(page, "Time (s)")}"] .mantine-Slider-trackContainer').bounding_box()
     views, poses = [canvas_pixels(page)], []
     for fraction in (0.25, 0.75):
         page.mouse.click(track["x"] + fraction * track["width"], track["y"] + track["height"] / 2)
