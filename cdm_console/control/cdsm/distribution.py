@@ -17,7 +17,7 @@ from itertools import combinations
 
 import numpy as np
 
-from cdm_console.control.cdsm.distribution_kernel import enumerate_active_sets
+from cdm_console.control.cdsm.distribution_kernel import FEASIBILITY_TOL, MULTIPLIER_TOL, enumerate_active_sets
 
 
 @dataclass(frozen=True)
@@ -80,7 +80,7 @@ class TensionDistributor:
                 nu = np.linalg.solve(a_s @ a_s.T, -b[active])
             except np.linalg.LinAlgError:
                 return None
-            if (nu < -1e-9).any():
+            if (nu < -MULTIPLIER_TOL).any():
                 return None
             lam = -a_s.T @ nu
-        return lam if (a @ lam - b <= 1e-7).all() else None
+        return lam if (a @ lam - b <= FEASIBILITY_TOL).all() else None

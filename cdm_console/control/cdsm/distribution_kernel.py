@@ -1,13 +1,17 @@
-"""Compiled active-set enumeration for the tension distribution (numba), see distribution.py."""
+"""The tension distribution compiled (numba), see distribution.py: the active-set enumeration it calls, and
+`solve_distribution`, the whole of `TensionDistributor.solve` for the compiled CDSM tick (numpy_blas.py makes
+its SVD and products numpy's own, to the last bit)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from cdm_console.jit import njit
+from cdm_console.control.cdsm.numpy_blas import gram, matvec, matvec_transposed, solve, svd
+from cdm_console.jit import njit, register_jitable
 
-_TOL = 1e-9
-_FEAS_TOL = 1e-7
+MULTIPLIER_TOL = 1e-9
+FEASIBILITY_TOL = 1e-7
+"""KKT tolerances: a multiplier below -MULTIPLIER_TOL is negative; a face is violated beyond FEASIBILITY_TOL."""
 _TIE_REL = 1e-9
 """Two candidates whose measures differ by less than this (relative) tie: the next measure decides.
 Exact ties are common when no lambda can relieve the worst cable (every candidate then has the
@@ -97,7 +101,7 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
                 continue
             negative = False
             for i in range(size):
-                if nu[i] < -_TOL:
+                if nu[i] < -MULTIPLIER_TOL:
                     negative = True
             if negative:
                 continue
@@ -116,7 +120,7 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
         norm = 0.0
         for d in range(dim):
             norm += lam[d] * lam[d]
-        if violation <= _FEAS_TOL:
+        if violation <= FEASIBILITY_TOL:
             if norm < best_norm:
                 best_norm, best_set = norm, idx
                 best[:] = lam
@@ -126,3 +130,75 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
     if best_set > -2:
         return best, best_set, True
     return fallback, fallback_set, False
+
+
+@register_jitable
+def _clip(value, low, high):  # pragma: no cover - compiled
+    """np.clip of one value (NaN stays NaN)."""
+    if value != value:
+        return value
+    return min(max(value, low), high)
+
+
+@register_jitable
+def _kkt_point(fns, a, b, active):  # pragma: no cover - compiled
+    """`TensionDistributor._kkt_point` with the faces `active` tight (none: lambda = 0); (lambda, ok)."""
+    dim = a.shape[1]
+    lam = np.zeros(dim)
+    if active.shape[0] > 0:
+        a_s = np.empty((active.shape[0], dim))
+        rhs = np.empty(active.shape[0])
+        for i in range(active.shape[0]):
+            a_s[i] = a[active[i]]
+            rhs[i] = -b[active[i]]
+        g = np.empty((active.shape[0], active.shape[0]))
+        gram(fns, a_s, g)
+        nu, ok = solve(fns, g, rhs)
+        if not ok:
+            return lam, False
+        for i in range(nu.shape[0]):
+            if nu[i] < -MULTIPLIER_TOL:
+                return lam, False
+        matvec_transposed(fns, -a_s, nu, lam)
+    slack = np.empty(a.shape[0])
+    matvec(fns, a, lam, slack)
+    for f in range(a.shape[0]):
+        if not slack[f] - b[f] <= FEASIBILITY_TOL:
+            return lam, False
+    return lam, True
+
+
+@register_jitable
+def solve_distribution(fns, lwork, jac, wrench, t_min, t_max, sets, sizes, last, tensions):  # pragma: no cover
+    """`TensionDistributor.solve` on numpy's own LAPACK and BLAS (numpy_blas.py), bit for bit.
+
+    Writes the tensions into `tensions`; returns (feasible, the new last active set, ok), ok False
+    where numpy's SVD would raise (the caller then runs the Python distribution).
+    """
+    n, m = jac.shape
+    u, s, vt, ok = svd(fns, jac, lwork)
+    if not ok:
+        return False, last, False
+    scaled = np.empty(n)
+    matvec_transposed(fns, u, wrench, scaled)
+    scaled = scaled / s
+    pinv_part = np.empty(m)
+    matvec_transposed(fns, vt[:n], scaled, pinv_part)
+    dim = m - n
+    a = np.empty((2 * m, dim))
+    b = np.empty(2 * m)
+    for i in range(m):
+        for d in range(dim):
+            a[i, d] = -vt[n + d, i]
+            a[m + i, d] = vt[n + d, i]
+        b[i] = pinv_part[i] - t_min
+        b[m + i] = t_max - pinv_part[i]
+    active = sets[last, : sizes[last]] if last >= 0 else sets[0, :0]
+    lam, feasible = _kkt_point(fns, a, b, active)
+    if not feasible:
+        lam, last, feasible = enumerate_active_sets(a, b, sets, sizes)
+    spread = np.empty(m)
+    matvec_transposed(fns, vt[n:], lam, spread)
+    for i in range(m):
+        tensions[i] = _clip(pinv_part[i] + spread[i], t_min, t_max)
+    return feasible, last, True

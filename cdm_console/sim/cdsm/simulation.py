@@ -91,6 +91,7 @@ class CdsmSimulation:
         ticks = np.arange(round(self.duration_s / self.control_dt) + 2) * self.control_dt
         self._ref_table = [Reference(*reference.at(t)) for t in ticks]
         self._ref_tips = [desc.arm.tip_pose(ref.q) for ref in self._ref_table]
+        self._ref_arrays: tuple[np.ndarray, ...] | None = None
         model = replace(desc.routing, mu=p["capstan_mu"])
         true_routing = perturbed(model, p.si("routing_error"), p["routing_error_seed"])
         self.nominal_routing = replace(model, paid_out=p["capstan_model"] == "paid_out")
@@ -177,6 +178,29 @@ class CdsmSimulation:
         self._record(mu, dist.tensions, tension_m, torque, friction_err, float(np.linalg.norm(eta)),
                      q_m, dist.feasible)
         self._check_health()
+
+    def step_many(self, n: int) -> None:
+        """n control ticks, as n calls of `step`: in compiled calls where the controllers are the built-in ones
+        (`sim.cdsm.compiled_run`, bit for bit the same), else tick by tick."""
+        from cdm_console.sim.cdsm import compiled_run  # imports this module
+
+        if not self.health.ok or n <= 0:
+            return
+        self._follow(self.changes.apply(self.t))
+        if compiled_run.run(self, n):
+            return
+        for _ in range(n):
+            self.step()
+            if not self.health.ok:
+                return
+
+    def reference_arrays(self) -> tuple[np.ndarray, ...]:
+        """(q_d, q_d_dot, q_d_ddot, reference tip) of every tick, as (ticks, 3) arrays for the compiled tick."""
+        if self._ref_arrays is None:
+            table = self._ref_table
+            self._ref_arrays = (np.array([r.q for r in table]), np.array([r.qd for r in table]),
+                                np.array([r.qdd for r in table]), np.array(self._ref_tips))
+        return self._ref_arrays
 
     def _check_health(self) -> None:
         """Stop with the reason when the state is not finite, a joint runs away or a cable tension does."""
