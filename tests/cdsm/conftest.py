@@ -43,9 +43,9 @@ def path_configurations(reference: JointReference, path: ChargingPath) -> np.nda
 
 @cache
 def finished_run(controller: str, **overrides: Any) -> CdsmSimulation:
-    """A charging run stepped to its end (cached per controller and overrides within the session)."""
+    """A charging run stepped to its end (cached per controller and overrides within the session); the compiled
+    tick where it applies, which test_compiled_tick.py holds to the Python tick's every bit."""
     sim = CdsmSimulation(controller, dict(overrides))
-    for _ in range(round(sim.duration_s / sim.control_dt)):
-        sim.step()
+    sim.step_many(round(sim.duration_s / sim.control_dt))
     assert sim.health.ok, sim.health.reason
     return sim
