@@ -18,6 +18,8 @@ import numpy as np
 
 SHOWN_SPAN = (0.1, 1e3)
 """Shown y spans (after offset and power of ten) whose ticks read well with three decimals."""
+PLAIN_SPAN = 1e4
+"""Values shown as they are (no scale, no offset) keep that view up to this span ("1,500 N", not "1.5 [10³ N]")."""
 SHOWN_LEVEL = 1e4
 """Largest |shown value| before an offset is taken out (longer labels do not fit the axis)."""
 FLAT = 1e-9
@@ -56,8 +58,8 @@ def view_for(values: np.ndarray, current: AxisView) -> AxisView:
     if span <= FLAT * level or span == 0.0:
         return _flat(current, low)
     current = AxisView(current.exponent, current.offset)  # auto range again
-    if _fits(current, low, high):
-        return current
+    if _fits(current, low, high) or _fits(AxisView(), low, high):
+        return current if _fits(current, low, high) else AxisView()
     exponent = 3 * math.floor(math.log10(span) / 3)  # engineering steps: the shown span lies in [1, 1000)
     centre = 0.5 * (low + high)
     offset = 0.0
@@ -69,8 +71,8 @@ def view_for(values: np.ndarray, current: AxisView) -> AxisView:
 
 def _fits(view: AxisView, low: float, high: float) -> bool:
     shown_low, shown_high = view.show(np.array([low, high]))
-    return (SHOWN_SPAN[0] <= shown_high - shown_low < SHOWN_SPAN[1]
-            and max(abs(shown_low), abs(shown_high)) < SHOWN_LEVEL)
+    widest = PLAIN_SPAN if view == AxisView() else SHOWN_SPAN[1]
+    return SHOWN_SPAN[0] <= shown_high - shown_low < widest and max(abs(shown_low), abs(shown_high)) < SHOWN_LEVEL
 
 
 def _flat(current: AxisView, value: float) -> AxisView:

@@ -83,11 +83,11 @@ class CalibrateTab:
                 self.use_button = gui.add_button("Use it in the live run", icon=viser.Icon.PLAYER_PLAY, visible=False,
                                                  hint="Rebuild the live run with the calibration just saved")
                 self.live = gui.add_uplot(_empty(3), _series("t [s]", "θ [deg]", "q_m [rad]"), title="Data collected",
-                                          scales=_scales(), axes=_axes(), height=180)
+                                          scales=_scales(), axes=_axes(), height=180, padding=TOP_ROOM)
                 self.result = gui.add_uplot(_empty(3), _series("θ [deg]", "calibrated − ideal [mm]",
                                                                "simulation truth: true − ideal [mm]", dual=False),
                                             title="f_kin against the ideal (cable length)", scales=_scales(),
-                                            height=180)
+                                            height=180, padding=TOP_ROOM)
             with filled_folder(gui, "Saved calibrations") as self._saved_folder:
                 self.saved = gui.add_dropdown("Calibration", (NONE,))
                 self.saved_md = gui.add_markdown("")
@@ -359,6 +359,10 @@ def _step_text(p: Procedure, view: Any) -> str:
     elif view.state == ABORTED:
         lines.append("**Aborted:** nothing was saved; the active calibration is unchanged.")
     return "  \n".join(lines)
+
+
+TOP_ROOM = (12, 8, 0, 0)
+"""Chart padding (top, right, bottom, left px): room above the plot for the top tick's label."""
 
 
 def _empty(n: int) -> tuple[np.ndarray, ...]:

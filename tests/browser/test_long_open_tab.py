@@ -58,7 +58,7 @@ def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: Cons
     actions = 0
     for round_ in range(2):
         open_tab(page, "Presets")
-        for name in ("exp4 · tau_m = 5", "exp5 · paper setting", "exp1 · load_kg = 0.7"):
+        for name in ("exp4 · τ_m = 5", "exp5 · paper setting", "exp1 · m_load = 0.7"):
             layout = runtime.layout
             page.get_by_role("button", name=name).click()
             wait_for(lambda layout=layout: runtime.layout > layout and runtime.status().t > 0.5, timeout_s=60)

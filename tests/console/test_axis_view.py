@@ -59,6 +59,11 @@ def test_a_view_made_for_a_tiny_start_is_left_once_the_signal_grows() -> None:
     assert grown == AxisView() and max(abs(grown.show(np.array([15.0, 16.5])))) < 1e3
 
 
+def test_a_signal_that_reads_well_as_it_is_is_shown_as_it_is() -> None:
+    assert view_for(np.linspace(0.0, 1500.0, 9), AxisView()) == AxisView()  # "1,500 N", not "1.5 [10³ N]"
+    assert view_for(np.linspace(0.0, 1500.0, 9), AxisView(3)) == AxisView(3)  # a scaled view that fits stays
+
+
 def test_a_dimensionless_scale_is_not_followed_by_a_dash() -> None:
     assert AxisView(-18).title("σ_e1", "-") == "σ_e1 [10⁻¹⁸]" and AxisView().title("σ_e1", "-") == "σ_e1 [-]"
 

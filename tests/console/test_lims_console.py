@@ -60,7 +60,7 @@ def test_every_paper_variant_has_a_preset(lims: ConsoleApp) -> None:
     kit = get_kit("lims_elbow")
     assert len(lims.presets._buttons) == sum(len(kit.variants(e)) for e in kit.experiments)
     assert lims.presets._handles[0].content == "**Exp 1: cosine ramp with loads 0 / 0.7 / 1.5 kg**"
-    assert lims.presets._buttons[1].label == "exp1 · load_kg = 0.7"
+    assert lims.presets._buttons[1].label == "exp1 · m_load = 0.7"  # the symbol, not the code name load_kg
 
 
 def test_experiment_3_preset_runs_and_shows_the_papers_minimum_tension(lims: ConsoleApp) -> None:

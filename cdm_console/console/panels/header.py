@@ -31,6 +31,11 @@ def clock_text(status: RunStatus) -> str:
     return f"t = {status.t:.3f} s / {status.duration_s:g} s · {state}"
 
 
+def reading(x: float) -> str:
+    """A gauge number with its sign: two decimals, or two significant digits when that would read 0.00."""
+    return f"{x:+.2f}" if x == 0.0 or abs(x) >= 0.005 else f"{x:+.2g}"
+
+
 def gauge_html(gauge: GaugeView) -> str:
     """A horizontal bar spanning 1.25 × the bounds, the bounds marked, the value as a needle."""
     span = 1.25 * max(abs(gauge.low), abs(gauge.high), 1e-9)
@@ -41,15 +46,15 @@ def gauge_html(gauge: GaugeView) -> str:
     if not math.isfinite(gauge.value):  # no reading yet (a paused run at t = 0): neither inside nor out
         return (f'<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
                 f"<b>{html.escape(gauge.label)}</b> {html.escape(gauge.unit)}: no reading yet "
-                f"[{gauge.low:+.2f}, {gauge.high:+.2f}]</div>")
+                f"[{reading(gauge.low)}, {reading(gauge.high)}]</div>")
     inside = gauge.low <= gauge.value <= gauge.high
     colour = "#2b8a3e" if inside else "#e03131"
     state = "within bounds" if inside else "OUT OF BOUNDS"
     return (
         '<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
-        f"<div><b>{html.escape(gauge.label)}</b> = <span class=\"cdm-gauge-value\">{gauge.value:+.2f}</span> "
+        f"<div><b>{html.escape(gauge.label)}</b> = <span class=\"cdm-gauge-value\">{reading(gauge.value)}</span> "
         f"{html.escape(gauge.unit)} <span style=\"color:{colour}\">{state}</span> "
-        f"[{gauge.low:+.2f}, {gauge.high:+.2f}]</div>"
+        f"[{reading(gauge.low)}, {reading(gauge.high)}]</div>"
         '<div style="position:relative;height:12px;background:#eee;border-radius:2px">'
         f'<div style="position:absolute;left:{at(gauge.low):.1f}%;width:{at(gauge.high) - at(gauge.low):.1f}%;'
         'height:100%;background:#d3f9d8"></div>'

@@ -13,6 +13,7 @@ from cdm_console.claims.expression import RunRef
 from cdm_console.claims.ledger import Claim
 from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import Refused, guarded
+from cdm_console.console.labels import label_of
 from cdm_console.console.results import RunResult
 from cdm_console.console.runtime import Runtime
 from cdm_console.registry import RobotKit
@@ -20,10 +21,16 @@ from cdm_console.registry import RobotKit
 Reporter = Callable[[str], None]
 
 
-def variant_text(variant: dict[str, Any]) -> str:
-    """'load_kg = 0.7' for a variant; 'paper setting' when it has no values of its own."""
-    return ", ".join(f"{k} = {v:g}" if isinstance(v, float) else f"{k} = {v}" for k, v in variant.items()) or \
-        "paper setting"
+def variant_text(variant: dict[str, Any], *, names: Callable[[str], str] = lambda name: name) -> str:
+    """'load_kg = 0.7' for a variant (each name through `names`); 'paper setting' when it has no values of its own."""
+    return ", ".join(f"{names(k)} = {v:g}" if isinstance(v, float) else f"{names(k)} = {v}"
+                     for k, v in variant.items()) or "paper setting"
+
+
+def shown_name(name: str) -> str:
+    """What the page calls a parameter: the symbol of its label ('τ_m'), else the label, else the code name."""
+    label = label_of(name)
+    return name if label is None else label.split(" — ", 1)[0]
 
 
 def experiment_title(kit: RobotKit, experiment: str) -> str:
@@ -46,7 +53,7 @@ def result_markdown(result: RunResult | None) -> str:
     """The finished run's metrics in a table, the paper's value beside each where it reports one."""
     if result is None:
         return "_No run has finished yet. Pick a preset, or let the current run reach its end._"
-    lines = [f"**{result.experiment} · {result.controller}** ({variant_text(result.variant)})", "",
+    lines = [f"**{result.experiment} · {result.controller}** ({variant_text(result.variant, names=shown_name)})", "",
              "| metric | this run | paper |", "|---|---|---|"]
     for name, value in result.metrics.items():
         if isinstance(value, (dict, list, tuple)):
@@ -127,7 +134,7 @@ class PresetsPanel:
             for experiment in kit.experiments:
                 self._handles.append(self._gui.add_markdown(f"**{experiment_title(kit, experiment)}**"))
                 for variant in kit.variants(experiment) or [{}]:
-                    button = self._gui.add_button(f"{experiment} · {variant_text(variant)}",
+                    button = self._gui.add_button(f"{experiment} · {variant_text(variant, names=shown_name)}",
                                                   hint=f"Run {experiment} with {variant_text(variant)}")
                     button.on_click(guarded(lambda _, e=experiment, v=variant: self.run(e, v), refuse=self._refuse,
                                             what=f"Loading {experiment}"))

@@ -294,7 +294,7 @@ class ZylonSimulation:
         rise = max(self._segment_max_rise, -1.0)
         return (
             GaugeView("(25) λ_min(G₂) > α", lam, alpha, max(2.0 * lam, 2.0 * alpha), "N·m/rad"),
-            GaugeView("(46) largest |K_p1,2 − (46)|", float(deviation), 0.0,
+            GaugeView("(46) K_p1,2 off the gain rule, largest", float(deviation), 0.0,
                       GAIN_RTOL * float(np.max(np.abs(required.kp1))), "m/s"),
             GaugeView("V rise since the step / V(step)", rise, -1.0, self.params["v_tolerance"], ""),
         )
