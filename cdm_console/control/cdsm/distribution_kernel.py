@@ -20,32 +20,33 @@ picked among them and tension set-points hundreds of newtons apart."""
 
 
 @njit(cache=True)
-def _solve_small(g, r, size):  # pragma: no cover - compiled
-    """Solve the size x size system g nu = r (size <= 3) by Cramer's rule; (nu, ok)."""
-    nu = np.zeros(3)
+def _det3(a, b, c, d, e, f, g, h, i):  # pragma: no cover - compiled
+    """The determinant of the rows (a, b, c), (d, e, f), (g, h, i), expanded along the first row."""
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+
+
+@njit(cache=True)
+def _solve_small(g, r, size, nu):  # pragma: no cover - compiled
+    """Solve the size x size system g nu = r (size <= 3) by Cramer's rule into `nu`; whether it is regular."""
     if size == 1:
         if abs(g[0, 0]) < 1e-12:
-            return nu, False
+            return False
         nu[0] = r[0] / g[0, 0]
-        return nu, True
+        return True
     if size == 2:
         det = g[0, 0] * g[1, 1] - g[0, 1] * g[1, 0]
         if abs(det) < 1e-12:
-            return nu, False
+            return False
         nu[0] = (r[0] * g[1, 1] - g[0, 1] * r[1]) / det
         nu[1] = (g[0, 0] * r[1] - r[0] * g[1, 0]) / det
-        return nu, True
-    det = (g[0, 0] * (g[1, 1] * g[2, 2] - g[1, 2] * g[2, 1]) - g[0, 1] * (g[1, 0] * g[2, 2] - g[1, 2] * g[2, 0])
-           + g[0, 2] * (g[1, 0] * g[2, 1] - g[1, 1] * g[2, 0]))
+        return True
+    det = _det3(g[0, 0], g[0, 1], g[0, 2], g[1, 0], g[1, 1], g[1, 2], g[2, 0], g[2, 1], g[2, 2])
     if abs(det) < 1e-12:
-        return nu, False
-    for c in range(3):
-        m = g.copy()
-        for row in range(3):
-            m[row, c] = r[row]
-        nu[c] = (m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]) - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
-                 + m[0, 2] * (m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0])) / det
-    return nu, True
+        return False
+    nu[0] = _det3(r[0], g[0, 1], g[0, 2], r[1], g[1, 1], g[1, 2], r[2], g[2, 1], g[2, 2]) / det
+    nu[1] = _det3(g[0, 0], r[0], g[0, 2], g[1, 0], r[1], g[1, 2], g[2, 0], r[2], g[2, 2]) / det
+    nu[2] = _det3(g[0, 0], g[0, 1], r[0], g[1, 0], g[1, 1], r[1], g[2, 0], g[2, 1], r[2]) / det
+    return True
 
 
 @njit(cache=True)
@@ -85,9 +86,11 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
     fallback_norm = np.inf
     g = np.zeros((3, 3))
     r = np.zeros(3)
+    nu = np.zeros(3)
+    lam = np.zeros(dim)  # one buffer for every candidate (no allocation in the loop)
     for idx in range(-1, sets.shape[0]):
         size = 0 if idx < 0 else sizes[idx]
-        lam = np.zeros(dim)
+        lam[:] = 0.0
         if size > 0:
             for i in range(size):
                 r[i] = -b[sets[idx, i]]
@@ -96,8 +99,7 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
                     for d in range(dim):
                         acc += a[sets[idx, i], d] * a[sets[idx, j], d]
                     g[i, j] = acc
-            nu, ok = _solve_small(g, r, size)
-            if not ok:
+            if not _solve_small(g, r, size, nu):
                 continue
             negative = False
             for i in range(size):
