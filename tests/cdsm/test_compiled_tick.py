@@ -18,6 +18,7 @@ SECONDS = 2.5
 """Long enough for the start transient, the adaptation and the first quantum flips of the load cells."""
 PRESETS = [(name, {}) for name in load_description().presets] + [
     ("pid", {"pid_start": "holding"}), ("theorem2", {"capstan_model": "paid_out"})]
+IDS = ["-".join([controller, *(f"{k}={v}" for k, v in overrides.items())]) for controller, overrides in PRESETS]
 
 
 def _assert_same_record(python: CdsmSimulation, fast: CdsmSimulation) -> None:
@@ -33,7 +34,7 @@ def _python_ticks(sim: CdsmSimulation, n: int) -> None:
 
 
 @pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
-@pytest.mark.parametrize(("controller", "overrides"), PRESETS, ids=[f"{c}{o}" for c, o in PRESETS])
+@pytest.mark.parametrize(("controller", "overrides"), PRESETS, ids=IDS)
 def test_compiled_ticks_reproduce_the_python_ticks(controller: str, overrides: dict[str, Any]) -> None:
     """Compiled calls, a few Python ticks between them, then compiled again: the record of a pure Python run."""
     python, fast = CdsmSimulation(controller, overrides), CdsmSimulation(controller, overrides)
