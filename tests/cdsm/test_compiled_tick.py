@@ -127,3 +127,19 @@ def test_the_kernels_library_calls_are_numpys_operations_to_the_bit() -> None:
             assert ok and np.array_equal(nu, expected)
             numpy_blas.matvec_transposed(fns, -a_s, nu, out3)
             assert np.array_equal(out3, -a_s.T @ nu)
+
+
+@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+def test_a_tick_numpy_refuses_is_handed_to_the_python_tick() -> None:
+    """A NaN joint angle (set by hand: the divergence check stops real runs first) makes numpy's SVD raise:
+    the compiled call does nothing of that tick and `step` raises exactly as the Python tick does."""
+    python, fast = CdsmSimulation("theorem1"), CdsmSimulation("theorem1")
+    _python_ticks(python, 10)
+    fast.step_many(10)
+    for sim in (python, fast):
+        sim.plant.state.q[0] = np.nan
+    with pytest.raises(np.linalg.LinAlgError, match="SVD did not converge"):
+        python.step()
+    with pytest.raises(np.linalg.LinAlgError, match="SVD did not converge"):
+        fast.step_many(5)
+    _assert_same_record(python, fast)
