@@ -8,6 +8,7 @@ runtime's own thread and never waits for drawing.
 
 from __future__ import annotations
 
+import contextlib
 import socket
 import sys
 import threading
@@ -28,6 +29,7 @@ from cdm_console.console.panels.presets import PresetsPanel
 from cdm_console.console.panels.run import RunPanel
 from cdm_console.console.panels.status import StatusPanel, ViewStats
 from cdm_console.console.panels.tune import TunePanel
+from cdm_console.console.plots import ChartData
 from cdm_console.console.rig_view import BACK, SHOWING, RigView
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.scene import RobotScene, urdf_path
@@ -37,6 +39,7 @@ from cdm_console.console.sharing import Sharing
 from cdm_console.console.sharing_panel import SharingPanel
 from cdm_console.console.studies_tab import StudiesTab
 from cdm_console.registry import RobotKit, get_kit, robot_names
+from cdm_console.sim.simulation import Snapshot
 
 CONTROL_WIDTH_PX = 460
 """The control panel's width: its seven tabs on one row (they need about 435 px)."""
@@ -100,6 +103,8 @@ class ConsoleApp:
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self._last_status = 0.0
+        self.frames = 0
+        """Render-loop passes so far, drawn or not (nothing is drawn while no tab is open)."""
         self.sessions: SessionsTab | None = None
         self.calibrate: CalibrateTab | None = None
         self.rig_view: RigView | None = None
@@ -234,6 +239,7 @@ class ConsoleApp:
         while not self._stop.is_set():
             try:
                 self._frame()
+                self.frames += 1
             except Exception:  # drawing must never stop the console; say what broke and go on
                 traceback.print_exc(file=sys.stderr)
                 self.report(f"**⚠ Drawing failed:** {traceback.format_exc(limit=1).splitlines()[-1]}")
@@ -248,7 +254,8 @@ class ConsoleApp:
         self.tune.flush()
         self.run_panel.settings.flush()
         self.charts.settings.flush()
-        rig_shown = self._follow_rig()  # before the run's lock: the calibration's own lock never nests inside it
+        watched = self.server is not None and bool(self.server.get_clients())
+        rig_shown = self._follow_rig(watched)  # before the run's lock: the calibration's own lock never nests inside it
         runtime = self.runtime
         with runtime.lock:
             layout = runtime.layout
@@ -263,11 +270,19 @@ class ConsoleApp:
                 self.charts.rebuild(runtime.sim.plot_specs(), runtime.history, runtime.sim.param_changes())
                 self._epoch = runtime.epoch
             state = (runtime.version, runtime.drag_target)
-            dirty = (state[0] != self._drawn[0] or state[1] is not self._drawn[1]) and not rig_shown
+            # Nothing is drawn for nobody: a tab that opens later gets the newest frame and the whole
+            # chart window at its first frame (what is not drawn stays dirty).
+            dirty = (state[0] != self._drawn[0] or state[1] is not self._drawn[1]) and not rig_shown and watched
             frame = runtime.frame
             data = self.charts.collect(runtime.history, runtime.sim.param_changes()) if dirty and runtime.sim else None
+        with self._one_update():
+            self._draw(frame, state, data)
+            self._refresh_panels()
+
+    def _draw(self, frame: Snapshot | None, state: tuple[int, object], data: list[ChartData] | None) -> None:
+        """Feed the session tab; draw the frame and the charts' data collected for it (None: nothing new)."""
         replaying = self.sessions is not None and self.sessions.frame(self.scene, self.header)
-        if dirty and frame is not None and self.scene is not None and data is not None:
+        if frame is not None and self.scene is not None and data is not None:
             if not replaying:  # while a session is replayed, the Sessions tab draws the scene
                 self.scene.draw(frame, state[1])
                 self.header.draw(frame)
@@ -275,6 +290,10 @@ class ConsoleApp:
             self.charts.send(data)
             self.plot_rate.tick()
             self._drawn = state
+
+    def _refresh_panels(self) -> None:
+        """The text panels, a few times a second; the stop notice when the run faulted."""
+        runtime = self.runtime
         now = time.monotonic()
         if now - self._last_status >= 0.25:
             self._last_status = now
@@ -290,8 +309,13 @@ class ConsoleApp:
                 self.report(stopped_notice(status.fault, log[-1] if log else None, changed))
 
 
-    def _follow_rig(self) -> bool:
-        """While a calibration moves its rig (and the LIMS elbow is shown), draw the rig: True while it is shown."""
+    def _one_update(self) -> contextlib.AbstractContextManager[None]:
+        """The messages of one frame leave together: one wake-up of viser's sender, not one per message."""
+        return contextlib.nullcontext() if self.server is None else self.server.atomic()
+
+    def _follow_rig(self, watched: bool) -> bool:
+        """While a calibration moves its rig (and the LIMS elbow is shown), draw the rig (for open tabs):
+        True while it is shown."""
         rig = self.rig_view
         if rig is None:
             return False
@@ -305,11 +329,14 @@ class ConsoleApp:
         if change == "new":
             self.charts.rebuild(rig.specs, rig.history)
             self.report(SHOWING)
-        if self.scene is not None and (self.sessions is None or self.sessions.replay is None):
-            self.scene.draw(rig.frame, None)
-            self.scene_rate.tick()
-        self.charts.send(self.charts.collect(rig.history))
-        self.plot_rate.tick()
+        if not watched:
+            return True
+        with self._one_update():
+            if self.scene is not None and (self.sessions is None or self.sessions.replay is None):
+                self.scene.draw(rig.frame, None)
+                self.scene_rate.tick()
+            self.charts.send(self.charts.collect(rig.history))
+            self.plot_rate.tick()
         return True
 
 

@@ -11,6 +11,7 @@ from cdm_console.console.app import ConsoleApp
 from cdm_console.console.runtime import Runtime
 
 from .fake_kit import KIT, PendulumKit
+from .ws_client import watching
 
 
 def wait_until(condition: Callable[[], object], timeout_s: float = 30.0) -> None:
@@ -50,3 +51,10 @@ def app() -> Iterator[ConsoleApp]:
                          apply_interval_s=0.05, start_paused=True).start()
     yield console
     console.stop()
+
+
+@pytest.fixture
+def tab(app: ConsoleApp) -> Iterator[None]:
+    """One tab open on `app`: what the console draws (scene, charts, gauges) is drawn only for open tabs."""
+    with watching(app):
+        yield

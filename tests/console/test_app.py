@@ -13,6 +13,7 @@ from cdm_console.console.access import is_loopback
 from cdm_console.console.app import ConsoleApp
 
 from .conftest import wait_until
+from .ws_client import watching
 
 
 def tune_handle(app: ConsoleApp, name: str):
@@ -137,6 +138,7 @@ def test_switching_robot_rebuilds_the_scene(app: ConsoleApp) -> None:
     assert app.run_panel.robot.value == "pendulum2"
 
 
+@pytest.mark.usefixtures("tab")
 def test_plots_follow_the_specs_and_fill_while_running(app: ConsoleApp) -> None:
     plots = app.charts.plots
     assert plots is not None and len(plots.handles) == 3
@@ -147,6 +149,22 @@ def test_plots_follow_the_specs_and_fill_while_running(app: ConsoleApp) -> None:
     assert np.all(np.diff(t) > 0)
 
 
+def test_nothing_is_drawn_without_a_tab_and_a_late_tab_gets_the_whole_window(app: ConsoleApp) -> None:
+    plots, scene = app.charts.plots, app.scene
+    assert plots is not None and scene is not None
+    for _ in range(1500):  # 1.5 s of sim time, stepped by hand with no tab open
+        app.runtime.step_once()
+    frames = app.frames
+    wait_until(lambda: app.frames > frames + 3)  # the render loop went round meanwhile
+    assert scene.frames_drawn == 0 and app.charts.updates == 0
+    assert plots.handles[0].data[0][-1] < 0.1  # the charts still hold what they were built with
+    with watching(app):
+        wait_until(lambda: app.charts.updates > 0 and scene.frames_drawn > 0)
+        t = plots.handles[0].data[0]
+        assert t[0] <= 0.01 and t[-1] == app.runtime.history.latest_t()  # the whole run so far, to its last sample
+
+
+@pytest.mark.usefixtures("tab")
 def test_plot_window_setting_limits_the_span(app: ConsoleApp) -> None:
     app.charts.settings.handles["plot_window_s"].value = 2.0
     wait_until(lambda: app.settings["plot_window_s"] == 2.0)
@@ -159,6 +177,7 @@ def test_plot_window_setting_limits_the_span(app: ConsoleApp) -> None:
     assert 1.9 <= t[-1] - t[0] <= 2.0 + 1e-9
 
 
+@pytest.mark.usefixtures("tab")
 def test_drag_handle_events_pull_the_tip(app: ConsoleApp) -> None:
     assert app.scene is not None
     drag = app.scene.drag
@@ -204,6 +223,7 @@ def test_preset_runs_the_experiment_and_shows_the_paper_value(app: ConsoleApp) -
     assert "| 1.5 |" in app.presets.results.content
 
 
+@pytest.mark.usefixtures("tab")
 def test_scene_and_gauge_follow_the_frame(app: ConsoleApp) -> None:
     app.runtime.resume()
     wait_until(lambda: app.scene is not None and app.scene.frames_drawn > 5)

@@ -24,6 +24,7 @@ def test_a_change_inside_the_window_is_a_spike_at_its_time() -> None:
     assert with_marks((t, y), [])[1] == NO_CHANGES
 
 
+@pytest.mark.usefixtures("tab")
 def test_the_live_charts_mark_a_gain_change(app: ConsoleApp) -> None:
     assert app.tune.widgets is not None and app.charts.plots is not None
     for _ in range(20):

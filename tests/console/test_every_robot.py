@@ -10,6 +10,7 @@ from cdm_console.console.runtime import Runtime
 from cdm_console.registry import get_kit, robot_names
 
 from .conftest import wait_until
+from .ws_client import watching
 
 
 @pytest.mark.parametrize("robot", robot_names())
@@ -25,9 +26,10 @@ def test_robot_runs_in_the_console(robot: str) -> None:
         for _ in range(20):
             app.runtime.step_once()
         assert not app.runtime.status().fault
-        wait_until(lambda: app.scene is not None and app.scene.frames_drawn >= 2)
-        # the render thread collects the stepped samples into the charts on one of its next frames
-        wait_until(lambda: app.charts.plots.handles[0].data[0].size >= 2)
+        with watching(app):  # the console draws for open tabs
+            wait_until(lambda: app.scene is not None and app.scene.frames_drawn >= 1)  # the stepped frame, for the tab
+            # the render thread collects the stepped samples into the charts on one of its next frames
+            wait_until(lambda: app.charts.plots.handles[0].data[0].size >= 2)
         assert len(app.presets._buttons) == sum(len(kit.variants(e) or [{}]) for e in kit.experiments)
         # The tabs follow the robot: the LIMS-only wizard and the stick hint only where they apply.
         assert app.calibrate is not None

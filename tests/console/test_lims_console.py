@@ -11,13 +11,15 @@ from cdm_console.console.app import ConsoleApp
 from cdm_console.registry import get_kit, robot_names
 
 from .conftest import wait_until
+from .ws_client import watching
 
 
 @pytest.fixture
 def lims() -> Iterator[ConsoleApp]:
     """The LIMS console as `serve` opens it (Exp 1, proposed), but paused."""
     app = ConsoleApp("lims_elbow", port=0, apply_interval_s=0.05, start_paused=True).start()
-    yield app
+    with watching(app):  # a tab: the console draws for open tabs only
+        yield app
     app.stop()
 
 

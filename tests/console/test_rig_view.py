@@ -12,12 +12,14 @@ from cdm_console.console.rig_view import BACK, SHOWING
 from cdm_console.sim.simulation import Snapshot
 
 from .conftest import wait_until
+from .ws_client import watching
 
 
 @pytest.fixture
 def lims() -> Iterator[ConsoleApp]:
     app = ConsoleApp("lims_elbow", port=0, start_paused=True).start()
-    yield app
+    with watching(app):  # a tab: the console draws for open tabs only
+        yield app
     app.stop()
 
 

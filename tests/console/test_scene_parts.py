@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from cdm_console.console.app import ConsoleApp
 from cdm_console.console.cables import cable_label, segments
@@ -31,6 +32,7 @@ def test_cable_labels_flag_low_and_slack_cables() -> None:
     assert segments(np.arange(9.0).reshape(3, 3)).shape == (2, 2, 3)
 
 
+@pytest.mark.usefixtures("tab")
 def test_a_load_is_hung_at_the_tip(app: ConsoleApp) -> None:
     assert app.tune.widgets is not None and app.scene is not None
     load = app.scene._props

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import contextlib
+import threading
+import time
+from collections.abc import Iterator
 from typing import Any
 
 import msgspec
 import viser
 from viser import _messages
+from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import ClientConnection, connect
 
 
@@ -39,3 +44,30 @@ def hello(connection: ClientConnection) -> None:
     send(connection, _messages.ViewerCameraMessage(
         wxyz=(1.0, 0.0, 0.0, 0.0), position=(0.0, 0.0, 1.0), fov=1.0, near=0.01, far=100.0,
         image_height=480, image_width=640, look_at=(0.0, 0.0, 0.0), up_direction=(0.0, 0.0, 1.0)))
+
+
+@contextlib.contextmanager
+def watching(app: Any) -> Iterator[ClientConnection]:
+    """One tab on `app` (a raw client that reads everything sent): the console draws only while tabs are open."""
+    before = set(app.server.get_clients())
+    connection = open_raw(app.url)
+    hello(connection)
+    reader = threading.Thread(target=_drain, args=(connection,), daemon=True)
+    reader.start()
+    deadline = time.monotonic() + 30.0
+    while not set(app.server.get_clients()) - before:
+        if time.monotonic() > deadline:
+            raise AssertionError("the tab never connected")
+        time.sleep(0.01)
+    try:
+        yield connection
+    finally:
+        connection.close()
+        reader.join(timeout=5.0)
+
+
+def _drain(connection: ClientConnection) -> None:
+    """Read (and drop) what the server sends, as a browser would, until the connection closes."""
+    with contextlib.suppress(ConnectionClosed):
+        for _ in connection:
+            pass
