@@ -20,12 +20,15 @@ URDF and pi follows, and a model the planar regressor cannot express is refused.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
 
 from cdm_console.jit import njit
 from cdm_console.sim.small_linalg import cholesky_solve, matvec
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 SAMPLES = 40
 """States sampled for the fit (n equations each, 4n unknowns) and as many others for the check."""
@@ -36,7 +39,7 @@ class IdentificationError(ValueError):
     """Pinocchio's dynamics of this model are not those of a planar chain."""
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8[:,::1](f8[:], f8, f8[:], f8[:], f8[:], f8[:])",))
 def planar_regressor(lengths_m, gravity_m_s2, q, qd, qd_r, qdd_r):  # pragma: no cover - compiled
     """(n, 4n + 1) Phi such that Phi @ pi = M qdd_r + C(q, qd) qd_r + g + F qd_r (n = len(q) joints)."""
     dof = q.shape[0]
@@ -90,6 +93,8 @@ def identify(model: pin.Model, lengths_m: np.ndarray, gravity_m_s2: float) -> np
     `lengths_m`: the distance from each joint to the next (the last to any point of the last link);
     `gravity_m_s2`: g along the plane's -y (negative when the plane's y is the world's down).
     """
+    import pinocchio as pin  # the caller built `model` with it; the kernels here need no Pinocchio
+
     data, dof = model.createData(), model.nv
     rng = np.random.default_rng(0)
     rows, torques = [], []
@@ -118,7 +123,7 @@ def _compare(identified: np.ndarray, live: np.ndarray, what: str, q: np.ndarray)
                                   f"q = {np.round(q, 3).tolist()}: the model is not a planar chain")
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8[:,::1](f8[:], f8, f8[:], f8[:])",))
 def mass_matrix(lengths_m, gravity_m_s2, pi, q):  # pragma: no cover - compiled
     """M(q) from pi directly: M_ij = sum over links k >= max(i, j) of m_k (c_k - O_i).(c_k - O_j) + I_k.
 
@@ -160,7 +165,7 @@ def nonlinear_effects(lengths_m, gravity_m_s2, pi, q, v):  # pragma: no cover - 
     return matvec(planar_regressor(lengths_m, gravity_m_s2, q, v, v, zero), pi)
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8[::1](f8[:], f8, f8[:], f8[:], f8[:], f8[:])",))
 def forward_dynamics(lengths_m, gravity_m_s2, pi, q, v, tau):  # pragma: no cover - compiled
     """a with M(q) a + C(q, v) v + g(q) + F v = tau (M is symmetric positive definite)."""
     acc = tau - nonlinear_effects(lengths_m, gravity_m_s2, pi, q, v)

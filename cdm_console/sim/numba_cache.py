@@ -30,10 +30,16 @@ _reported: set[str] = set()
 
 
 def cold_cache_note() -> str | None:
-    """One line for stderr when this process compiled kernels not reported yet (a cold cache), else None."""
+    """One line for stderr when this process compiled kernels not reported yet (a cold cache) or runs the JIT
+    kernels because the compiled ones are missing or stale (`jit.kernel_note`), else None."""
+    from cdm_console.jit import kernel_note  # here: `--help` imports this module, and jit imports numpy
+
+    stale = kernel_note()
     names = [n for n in compiled_in_this_process() if n not in _reported]
-    if not names:
-        return None
     _reported.update(names)
-    return (f"cdm-console: numba cache was cold: compiled {len(names)} kernels in this run "
-            f"({', '.join(n.rsplit('.', 1)[-1] for n in names)}); they are cached now, later runs start warm")
+    cold = (f"numba cache was cold: compiled {len(names)} kernels in this run "
+            f"({', '.join(n.rsplit('.', 1)[-1] for n in names)}); they are cached now, later runs start warm"
+            if names else None)
+    if stale is None:
+        return None if cold is None else f"cdm-console: {cold}"
+    return stale if cold is None else f"{stale}; {cold}"

@@ -62,7 +62,7 @@ def _less_violating(violation, squares, norm, best_violation, best_squares, best
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("Tuple((f8[::1], i8, b1))(f8[:,:], f8[:], i8[:,:], i8[:])",))
 def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
     """Least-norm lambda with a @ lambda <= b over candidate active sets (rows of `sets`, -1 padded).
 

@@ -35,7 +35,8 @@ def paper_parameters(masses: np.ndarray, com_distal_m: np.ndarray, inertia_zz: n
     return pi
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8[:,::1](UniTuple(f8, 3), f8[:], f8[:], f8[:], f8[:])",
+                       "f8[:,::1](f8[:], f8[:], f8[:], f8[:], f8[:])"))
 def regressor(lengths_m, q, qd, qd_r, qdd_r):  # pragma: no cover - compiled
     """(3, 13) Phi such that Phi @ pi = M qdd_r + C(q, qd) qd_r + g + F qd_r (model/planar_rigid_body.py)."""
     return planar_regressor(lengths_m, GRAVITY_M_S2, q, qd, qd_r, qdd_r)

@@ -12,7 +12,8 @@ import numpy as np
 from cdm_console.jit import njit
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("Tuple((f8[:,::1], f8[::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[:,::1], "
+                       "f8[:,::1]))(f8[:], f8[:], f8[:], i8[:,:], f8[:,:,:], f8[:,:], f8, f8, b1)",))
 def evaluate_routing(q, qd, lengths, bodies, local, entry, mu, v_sat, paid_out):  # pragma: no cover - compiled
     """(points, segment lengths, G, contact angles, ratios, cable lengths, cable rates, cable G, J).
 

@@ -61,7 +61,7 @@ def identify(function: Callable[[float], float], name: str) -> TrigSeries:
     return series
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8(f8[:], f8[:], f8)",))
 def series_value(a: np.ndarray, b: np.ndarray, phi: float) -> float:
     """Evaluate the series at phi (harmonics by the angle-addition recurrence)."""
     c1, s1 = math.cos(phi), math.sin(phi)

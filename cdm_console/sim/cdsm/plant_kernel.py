@@ -48,7 +48,8 @@ def euler_update(q, v, x, xd, acc, slider_force, tension, dt, slider_mass, slide
         x[i] += dt * xd[i]
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8[::1](f8[:], f8[:], f8[:], f8[:], i8, f8, f8[:], f8[:], f8, f8[:], i8[:,:], f8[:,:,:], "
+                       "f8[:,:], f8, f8, f8[:], f8, f8, f8, f8[:], f8, f8)",))
 def advance(q, v, x, xd, steps, dt, slider_force, external_torque, friction, lengths, bodies, local, entry, mu,
             v_sat, free_length, stiffness, damping, gravity, pi_rb, slider_mass, slider_damping):  # pragma: no cover
     """`steps` plant steps of `dt` in place under constant slider forces; the last step's input tensions."""

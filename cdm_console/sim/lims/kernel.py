@@ -36,7 +36,7 @@ STICK_SIZE = 10
 ENC_STEP, ENC_LAST, ENC_HAS_LAST = 0, 1, 2
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8(f8, f8, f8[:])",))
 def stick_force(theta: float, dtheta: float, stick: np.ndarray) -> float:
     """Normal force (N, >= 0) of the stick on the link: penalty spring-damper, only while pressed."""
     if stick[STICK_ACTIVE] == 0.0 or stick[STICK_BROKEN] != 0.0:
@@ -91,7 +91,7 @@ def derivative(theta: float, dtheta: float, q: float, dq: float, u: float, plant
     return ddtheta, motor_torque / plant[DRUM_INERTIA]
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("f8(f8[:], f8, i8, i8, f8, f8[:], f8[:], f8[:,:], f8[:], f8[:], f8[:])",))
 def advance(state: np.ndarray, t: float, periods: int, substeps: int, drive_period: float,
             command: np.ndarray, plant: np.ndarray, series: np.ndarray, hand: np.ndarray,
             stick: np.ndarray, encoder: np.ndarray) -> float:

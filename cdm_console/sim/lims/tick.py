@@ -61,7 +61,8 @@ def _truth_tensions(rig: np.ndarray, theta: float, q: float) -> tuple[float, flo
     return f1, f2, slope
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("Tuple((i8, f8))(i8, f8, f8[:], f8[:], i8, f8[:], f8[:], f8[:], f8[:], f8[:], f8[:,:], "
+                       "i8[:], f8[:,:], f8[:,:], i8, f8[:], f8[:,:], f8[:], f8[:])",))
 def run_ticks(n: int, t: float, x: np.ndarray, trajectory: np.ndarray, kind: int, gains: np.ndarray,
               control: np.ndarray, knowledge: np.ndarray, rig: np.ndarray, sensors: np.ndarray, delay: np.ndarray,
               delay_state: np.ndarray, hands: np.ndarray, record: np.ndarray, row0: int, plant: np.ndarray,

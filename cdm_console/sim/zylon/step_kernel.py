@@ -47,7 +47,7 @@ def correct(mass: np.ndarray, shift: np.ndarray, effects: np.ndarray, external: 
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("none(f8[:], f8[:], f8[:,:], f8[:], f8[:], f8)",))
 def apply_update(out: np.ndarray, dv: np.ndarray, update: np.ndarray, state: np.ndarray, accel: np.ndarray,
                  h: float) -> None:
     """state += U (s1, s2, q̇, Δq̇) and q̈ = Δq̇ / h, given the solved Δq̇."""
@@ -63,7 +63,8 @@ def apply_update(out: np.ndarray, dv: np.ndarray, update: np.ndarray, state: np.
         accel[i] = dv[i] / h
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("i8(f8[:,:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:,:], f8[:], f8[:,:], f8, f8[:], f8, f8[:], "
+                       "i8)",))
 def advance(a: np.ndarray, b: np.ndarray, state: np.ndarray, out: np.ndarray, v_mid: np.ndarray, accel: np.ndarray,
             shift: np.ndarray, external: np.ndarray, update: np.ndarray, h: float, lengths: np.ndarray,
             gravity: float, pi: np.ndarray, steps: int) -> int:
@@ -77,7 +78,7 @@ def advance(a: np.ndarray, b: np.ndarray, state: np.ndarray, out: np.ndarray, v_
     return steps
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("Tuple((f8[:,::1], f8[::1]))(f8[:], f8[:], f8[:], f8, f8[:])",))
 def midpoint_terms(out: np.ndarray, v_mid: np.ndarray, lengths: np.ndarray, gravity: float,
                    pi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """M and C q̇ + g at the predicted midpoint (q_mid is the last block of out)."""
