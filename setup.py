@@ -25,22 +25,29 @@ _COPIED = ("sources", "depends", "define_macros", "include_dirs", "libraries", "
 class BuildKernels(build_ext):
     """build_ext that compiles the kernels with numba's pycc, or warns and leaves them out when it cannot."""
 
-    def build_extension(self, ext: Extension) -> None:
-        if ext.name != KERNELS:
-            super().build_extension(ext)
-            return
-        try:
-            sys.path.insert(0, str(Path(__file__).resolve().parent))
-            from cdm_console.aot_build import compiler
+    def build_extensions(self) -> None:
+        self.check_extensions_list(self.extensions)
+        for ext in list(self.extensions):
+            if ext.name != KERNELS:
+                self.build_extension(ext)
+                continue
+            try:
+                self._build_kernels(ext)
+            except Exception as exc:  # any failure leaves the JIT kernels, which need no build
+                self.extensions.remove(ext)  # nothing to copy or install for it
+                self.warn(f"the ahead-of-time kernels were not built ({type(exc).__name__}: {exc}); runs will use "
+                          "numba's JIT kernels")
 
-            compiled = compiler().distutils_extension()
-            compiled._prepare_object_files(self)  # numba's LLVM pass: the kernels' object files
-            for name in _COPIED:
-                setattr(ext, name, getattr(compiled, name))
-            super().build_extension(ext)
-        except Exception as exc:  # any failure leaves the JIT kernels, which need no build
-            self.warn(f"the ahead-of-time kernels were not built ({type(exc).__name__}: {exc}); runs will use "
-                      "numba's JIT kernels")
+    def _build_kernels(self, ext: Extension) -> None:
+        """numba's LLVM pass makes the kernels' object files; the C compiler links them with numba's helpers."""
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from cdm_console.aot_build import compiler
+
+        compiled = compiler().distutils_extension()
+        compiled._prepare_object_files(self)
+        for name in _COPIED:
+            setattr(ext, name, getattr(compiled, name))
+        self.build_extension(ext)
 
 
 setup(

@@ -20,8 +20,8 @@ def _line(lines: list[str], start: str) -> str:
 def test_each_target_is_judged_on_its_own_figure() -> None:
     reference = {"stdout": json.dumps({"loop_cpu_s": 1.8}), "wall_s": 1.0}
     processes = {"help": {"wall_s": 0.2, "cpu_s": 0.1, "rss_mb": 40.0},
-                 "lims_elbow": {"wall_s": 0.6, "cpu_s": 0.45, "rss_mb": 150.0},
-                 "zylon_6dof": {"wall_s": 4.5, "cpu_s": 3.0, "rss_mb": 170.0}}
+                 "lims_elbow": {"wall_s": 0.6, "cpu_s": 0.45, "rss_mb": 150.0, "first_work_s": 0.25},
+                 "zylon_6dof": {"wall_s": 4.5, "cpu_s": 3.0, "rss_mb": 170.0, "first_work_s": 0.35}}
     lines = target_lines({"lims_elbow": 200.0, "cdsm_3dof": 30.0}, (18.0, 0.2, 0.1), reference, processes)
     assert _line(lines, "lims_elbow default run loop").endswith(": met")
     assert _line(lines, "cdsm_3dof default run loop").endswith("NOT met")
@@ -32,7 +32,9 @@ def test_each_target_is_judged_on_its_own_figure() -> None:
     assert _line(lines, "Zylon 450 s process wall").endswith("NOT met")
     assert _line(lines, "lims_elbow process peak RSS").endswith(": met")
     assert _line(lines, "zylon_6dof process peak RSS").endswith("NOT met")
-    assert not any(line.startswith("help process peak RSS") for line in lines)
+    assert _line(lines, "lims_elbow run --json to its first work").endswith(": met")
+    assert _line(lines, "zylon_6dof run --json to its first work").endswith("NOT met")
+    assert not any(line.startswith(("help process peak RSS", "help run")) for line in lines)
 
 
 def test_recorder_views_are_the_rows_without_a_copy() -> None:

@@ -21,6 +21,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from cdm_console import jit
 from cdm_console.registry import get_kit, robot_names
 from cdm_console.sim.numba_cache import compiled_in_this_process
 from cdm_console.sim.runner import run_to_end
@@ -55,8 +56,19 @@ def _bytecode() -> str:
 
 
 #: Run a module as __main__ and report the process's own peak memory (VmHWM: reset at exec, unlike
-#: getrusage's maxrss, which keeps the forking parent's) on stderr at exit.
-_MEASURED = ("import atexit, runpy, sys\n"
+#: getrusage's maxrss, which keeps the forking parent's) on stderr at exit, and for `run` the time from
+#: the process's start (/proc, 10 ms ticks) to its first line of work (entering `run_to_end`).
+_MEASURED = ("import atexit, os, runpy, sys\n"
+             "def since_start():\n"
+             "    start = int(open('/proc/self/stat').read().rsplit(')', 1)[1].split()[19])\n"
+             "    return float(open('/proc/uptime').read().split()[0]) - start / os.sysconf('SC_CLK_TCK')\n"
+             "if sys.argv[2:3] == ['run']:\n"
+             "    import cdm_console.sim.runner as runner\n"
+             "    whole = runner.run_to_end\n"
+             "    def timed(*args, **kwargs):\n"
+             "        sys.stderr.write(f'FIRST_WORK_S {since_start():.3f}\\n')\n"
+             "        return whole(*args, **kwargs)\n"
+             "    runner.run_to_end = timed\n"
              "def report():\n"
              "    peak = [line for line in open('/proc/self/status') if line.startswith('VmHWM')]\n"
              "    sys.stderr.write('PEAK_RSS_KB ' + (peak[0].split()[1] if peak else 'nan') + '\\n')\n"
@@ -74,8 +86,9 @@ def _process(module: str, *argv: str) -> dict[str, Any]:
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     peak = [line.split()[1] for line in child.stderr.splitlines() if line.startswith("PEAK_RSS_KB")]
+    first = [line.split()[1] for line in child.stderr.splitlines() if line.startswith("FIRST_WORK_S")]
     return {"wall_s": wall, "rss_mb": float(peak[0]) / 1024.0 if peak else float("nan"), "rc": child.returncode,
-            "stdout": child.stdout,
+            "stdout": child.stdout, "first_work_s": float(first[0]) if first else float("nan"),
             "cpu_s": after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime}
 
 
@@ -94,6 +107,13 @@ def _warm_up(robot: str) -> str:
     return f"{robot}: first build and tick {spent:.2f} s (numba cache {state})"
 
 
+def _kernels() -> str:
+    """Which kernels this process (and so each whole process below) runs: compiled ahead of time, or the JIT's."""
+    if jit.compiled_module() is not None:
+        return f"kernels: compiled ahead of time ({jit.AOT_MODULE}, built from these kernel sources); no numba in a run"
+    return f"kernels: numba's JIT ({jit.kernel_note() or jit.KERNELS_ENV + '=jit'})"
+
+
 def _time_run(kit: Any, experiment: str, controller: str) -> tuple[float, float, float]:
     """(sim seconds, loop wall, loop CPU) of one run to its end."""
     sim = kit.build(experiment, controller)
@@ -108,6 +128,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(f"machine: {_machine()}")
     for robot in robots:
         print(_warm_up(robot))
+    print(_kernels())
     print(_bytecode())
     print(f"\n{'robot':12s} {'experiment':14s} {'controller':12s} {'sim s':>7s} {'wall s':>8s} {'x RT':>8s} "
           f"{'CPU s':>7s} {'x RT CPU':>9s}")
@@ -139,14 +160,15 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time (reference MAE {figures['mae_deg']:.6f} deg)")
         print(f"  reference whole process: {reference['wall_s']:.2f} s wall, {reference['cpu_s']:.2f} s CPU, "
               f"peak RSS {reference['rss_mb']:.0f} MB")
-    print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s}")
+    print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s} {'first work s':>13s}")
     commands = [("cdm-console --help", ["--help"])]
     commands += [(f"cdm-console run --robot {robot} --json", ["run", "--robot", robot, "--json"]) for robot in robots]
     processes = {}
     for label, argv in commands:
         processes[argv[-2] if argv[0] == "run" else "help"] = result = _process("cdm_console.cli", *argv)
         failed = "" if result["rc"] == 0 else f"  (exit code {result['rc']})"
-        print(f"{label:44s} {result['wall_s']:8.2f} {result['cpu_s']:7.2f} {result['rss_mb']:12.0f}{failed}",
+        first = "" if argv[0] != "run" else f" {result['first_work_s']:13.2f}"
+        print(f"{label:44s} {result['wall_s']:8.2f} {result['cpu_s']:7.2f} {result['rss_mb']:12.0f}{first}{failed}",
               flush=True)
     print("\nissue targets (loops by CPU time; whole processes by wall time, which a loaded machine inflates):")
     for line in target_lines(loops, exp1_loop, reference, processes):
@@ -175,6 +197,9 @@ def target_lines(loops: dict[str, float], exp1_loop: tuple[float, float, float] 
             checks.append((what, processes[key]["wall_s"], "<=", target))
             checks.append((what.replace("wall", "CPU") + " (idle-machine wall >= this)", processes[key]["cpu_s"], "<=",
                            target))
+    for key, result in processes.items():
+        if key != "help":
+            checks.append((f"{key} run --json to its first work (wall), s", result["first_work_s"], "<=", 0.3))
     for key, result in processes.items():
         if key != "help":
             checks.append((f"{key} process peak RSS, MB", result["rss_mb"], "<=", 160.0))

@@ -32,9 +32,9 @@ _reported: set[str] = set()
 def cold_cache_note() -> str | None:
     """One line for stderr when this process compiled kernels not reported yet (a cold cache) or runs the JIT
     kernels because the compiled ones are missing or stale (`jit.kernel_note`), else None."""
-    from cdm_console.jit import kernel_note  # here: `--help` imports this module, and jit imports numpy
+    from cdm_console import jit  # here: `--help` imports this module, and jit imports numpy
 
-    stale = kernel_note()
+    stale = jit.kernel_note()
     names = [n for n in compiled_in_this_process() if n not in _reported]
     _reported.update(names)
     cold = (f"numba cache was cold: compiled {len(names)} kernels in this run "
