@@ -16,17 +16,18 @@ import pytest
 
 from cdm_console import jit
 
-_RUN_GOLDEN_CASES = """
-import json, sys
+_HEADLESS_RUNS = """
+import contextlib, io, json, sys
 from cdm_console import jit
-from cdm_console.tables import run_job
-from tests.golden.record import golden_path
-results = []
+from cdm_console.cli import main
+runs = []
 for robot in ("lims_elbow", "cdsm_3dof", "zylon_6dof"):
-    row = json.loads(golden_path(robot).read_text())[0]
-    results.append(run_job(robot, row["experiment"], row["controller"], row["variant"], row["calibration"]))
-print(json.dumps({"compiled": jit.compiled_module() is not None, "numba": "numba" in sys.modules,
-                  "metrics": [r["metrics"] for r in results], "health": [r["health"] for r in results]}))
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["run", "--robot", robot, "--json"]) == 0
+    runs.append({k: v for k, v in json.loads(out.getvalue()).items() if k != "wall_seconds"})
+print(json.dumps({"compiled": jit.compiled_module() is not None, "runs": runs,
+                  "heavy": sorted(m for m in ("numba", "llvmlite", "scipy") if m in sys.modules)}))
 """
 
 
@@ -50,17 +51,17 @@ def fresh_build() -> None:
 
 @pytest.mark.slow
 @pytest.mark.usefixtures("fresh_build")
-def test_compiled_and_jit_kernels_give_the_same_golden_metrics_and_the_compiled_run_imports_no_numba() -> None:
-    """Bit for bit (exact equality of every metric), on the first golden case of every robot."""
-    compiled = _python(_RUN_GOLDEN_CASES)
-    jitted = _python(_RUN_GOLDEN_CASES, **{jit.KERNELS_ENV: "jit"})
+def test_headless_runs_import_no_numba_and_match_the_jit_kernels_bit_for_bit() -> None:
+    """`run --robot R --json` of every robot's default run (a golden case each) in one process with the
+    compiled kernels and one with the JIT's: no numba, LLVM or scipy in the first, every metric exactly equal."""
+    compiled = _python(_HEADLESS_RUNS)
+    jitted = _python(_HEADLESS_RUNS, **{jit.KERNELS_ENV: "jit"})
     assert compiled.returncode == 0, compiled.stderr
     assert jitted.returncode == 0, jitted.stderr
     a, b = json.loads(compiled.stdout), json.loads(jitted.stdout)
-    assert a["compiled"] and not a["numba"], "a headless run with a fresh build must not import numba"
-    assert not b["compiled"] and b["numba"]
-    assert a["health"] == b["health"]
-    assert a["metrics"] == b["metrics"]
+    assert a["compiled"] and a["heavy"] == [], "a headless run with a fresh build must not import these"
+    assert not b["compiled"] and "numba" in b["heavy"]
+    assert a["runs"] == b["runs"]
 
 
 @pytest.mark.usefixtures("fresh_build")
