@@ -2,8 +2,8 @@
 
 The install runs it (setup.py's build_ext); `python -m cdm_console.aot_build` rebuilds it in place
 for an editable install. It imports every kernel source (`jit.kernel_sources`) under numba's JIT,
-so each kernel compiles the kernels and laws it calls, and exports each signature a kernel declares (`aot=` of `jit.njit`)
-under `jit.export_name`, plus `digest_byte(i)`, the build's `jit.kernel_digest()` byte by byte,
+so each kernel compiles the kernels and laws it calls, and exports each signature a kernel declares
+(`aot=` of `jit.njit`) under `jit.export_name`, plus `digest_byte(i)`, the build's `jit.kernel_digest()` byte by byte,
 which a process compares with its own sources before it uses the module.
 """
 

@@ -80,6 +80,7 @@ class _State:
     note: str | None = None
     kernels: list[AotKernel] = []  # noqa: RUF012 - one process-wide list
     laws: list[Callable[..., Any]] = []  # noqa: RUF012
+    intrinsics: list[DeferredIntrinsic] = []  # noqa: RUF012
     declared: list[tuple[Callable[..., Any], tuple[str, ...]]] = []  # noqa: RUF012
 
 
@@ -223,14 +224,17 @@ def _stamped(locator: type) -> type:
 
 
 def _to_jit() -> None:
-    """Switch this process to numba's JIT: every law registered, every kernel object replaced by its dispatcher."""
+    """Switch this process to numba's JIT: every law registered, every kernel object replaced by its dispatcher
+    (and every deferred intrinsic by numba's), wherever a module holds one."""
     if _State.aot is None and all(k.dispatcher is not None for k in _State.kernels):
         return
     numba = numba_module()
     _State.aot = None
     for law in _State.laws:
         numba.extending.register_jitable(law)
-    replaced = {}
+    replaced: dict[int, Any] = {}
+    for deferred in _State.intrinsics:
+        replaced[id(deferred)] = numba.extending.intrinsic(deferred.typer)
     for kernel in _State.kernels:
         kernel.dispatcher = numba.njit(**kernel.options)(kernel.py_func)
         replaced[id(kernel)] = kernel.dispatcher
@@ -239,7 +243,7 @@ def _to_jit() -> None:
         if not isinstance(namespace, dict):
             continue
         for name, value in list(namespace.items()):
-            if type(value) is AotKernel and id(value) in replaced:
+            if id(value) in replaced and isinstance(value, AotKernel | DeferredIntrinsic):
                 namespace[name] = replaced[id(value)]
 
 
@@ -267,9 +271,28 @@ def register_jitable(function: Callable[..., Any]) -> Callable[..., Any]:
     return function
 
 
+class DeferredIntrinsic:
+    """An intrinsic in a process that runs the compiled module: only the JIT needs it (`_to_jit` makes it)."""
+
+    def __init__(self, typer: Callable[..., Any]) -> None:
+        self.typer = typer
+
+    def __call__(self, *args: Any) -> Any:
+        raise TypeError(f"{self.typer.__name__} is a numba intrinsic: only compiled kernels can call it")
+
+
+def intrinsic(typer: Callable[..., Any]) -> Any:
+    """numba's `intrinsic(typer)` (LLVM code a kernel calls), deferred in a process on the compiled kernels."""
+    if compiled_module() is None:
+        return numba_module().extending.intrinsic(typer)
+    deferred = DeferredIntrinsic(typer)
+    _State.intrinsics.append(deferred)
+    return deferred
+
+
 def declared() -> list[tuple[Callable[..., Any], tuple[str, ...]]]:
     """(Python function, signatures) of every kernel imported so far that declares an ahead-of-time build."""
     return list(_State.declared)
 
 
-__all__ = ["kernel_digest", "kernel_note", "kernel_sources", "njit", "register_jitable"]
+__all__ = ["intrinsic", "kernel_digest", "kernel_note", "kernel_sources", "njit", "register_jitable"]

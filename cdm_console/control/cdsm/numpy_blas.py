@@ -16,11 +16,8 @@ from functools import cache
 from pathlib import Path
 
 import numpy as np
-from llvmlite import ir
-from numba import types
-from numba.extending import intrinsic
 
-from cdm_console.jit import njit
+from cdm_console.jit import intrinsic, njit
 
 DDOT, DGEMV, DSYRK, DGESV, DGESDD = range(5)
 _SYMBOLS = ("scipy_cblas_ddot64_", "scipy_cblas_dgemv64_", "scipy_cblas_dsyrk64_", "scipy_dgesv_64_",
@@ -49,16 +46,23 @@ def addresses() -> np.ndarray | None:
 
 def _lowered(context, builder, typ, value):  # pragma: no cover - compile time
     """An argument as the C function receives it: arrays by their data pointer, numbers as they are."""
+    from numba.core import types  # compile time only: a run on the compiled kernels imports no numba
+
     if isinstance(typ, types.Array):
         return context.make_array(typ)(context, builder, value).data
     plain = types.unliteral(typ)
     return context.cast(builder, value, typ, plain)
 
 
-def _caller(returns: types.Type):
-    """An intrinsic calling the C function at an int64 address with a tuple of arguments."""
+def _caller(return_type: str):
+    """An intrinsic calling the C function at an int64 address with a tuple of arguments (numba's type name)."""
 
     def call(typingctx, address, arguments):  # pragma: no cover - compile time
+        from llvmlite import ir
+        from numba.core import types
+
+        returns = getattr(types, return_type)
+
         def codegen(context, builder, signature, llargs):
             values = [_lowered(context, builder, typ, builder.extract_value(llargs[1], i))
                       for i, typ in enumerate(arguments.types)]
@@ -72,8 +76,8 @@ def _caller(returns: types.Type):
     return intrinsic(call)
 
 
-call_double = _caller(types.float64)
-call_void = _caller(types.void)
+call_double = _caller("float64")
+call_void = _caller("void")
 
 
 @njit(cache=True)
@@ -137,7 +141,7 @@ def solve(fns, g, r):  # pragma: no cover - compiled
     return x, dims[4] == 0
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("i8(i8[:], i8, i8)",))
 def svd_workspace(fns, m, n):  # pragma: no cover - compiled
     """The workspace numpy's `np.linalg.svd` queries for an (m, n) matrix with full matrices (jobz 'A')."""
     query = np.zeros(1)

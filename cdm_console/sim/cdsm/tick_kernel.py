@@ -55,7 +55,11 @@ def _quantised(value, quantum):  # pragma: no cover - compiled
     return np.rint(value / quantum) * quantum
 
 
-@njit(cache=True)
+@njit(cache=True, aot=("Tuple((i8, f8, i8))("
+                       "i8, f8, i8[:], i8, f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:,:], "
+                       "i8[:], i8[:,:], i8[:], i8[:,:], f8[:,:,:], f8[:,:], i8[:,:], f8[:,:,:], f8[:,:], f8[:], "
+                       "f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:], f8[:,:], f8[:,:], "
+                       "f8[:,:], f8[:,:], f8[:,:], i8)",))
 def run_ticks(n, t, fns, lwork, rig, path, lengths, law, high, pi_low, pi_high, low, low_state, istate, sets, sizes,
               nominal_bodies, nominal_local, nominal_entry, true_bodies, true_local, true_entry, rigid_body, pi_true,
               q, v, x, xd, tension, free_length, external_torque, q_prev, x_prev, ref_q, ref_qd, ref_qdd, ref_tips,
