@@ -6,6 +6,7 @@ import time
 from collections.abc import Callable, Iterator
 
 import pytest
+from console.ws_client import watching
 
 from cdm_console.console.app import ConsoleApp
 
@@ -20,7 +21,8 @@ def _wait(condition: Callable[[], object], timeout_s: float = 20.0) -> None:
 @pytest.fixture
 def app() -> Iterator[ConsoleApp]:
     console = ConsoleApp("cdsm_3dof", port=0, apply_interval_s=0.05, start_paused=True, controller="theorem2").start()
-    yield console
+    with watching(console):  # a tab: the console draws for open tabs only
+        yield console
     console.stop()
 
 
