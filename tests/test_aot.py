@@ -40,13 +40,16 @@ def _python(code: str, **env: str) -> subprocess.CompletedProcess[str]:
 
 @pytest.fixture(scope="module")
 def fresh_build() -> None:
-    """Skip where no C compiler could build the module; fail where it is missing or stale otherwise."""
+    """The compiled module must be fresh in CI (a fresh install with a C compiler builds it); a working tree
+    whose kernel sources changed since its last build skips these tests with the line saying how to rebuild."""
     probe = _python("from cdm_console import jit; m = jit.compiled_module(); print(m is not None, jit.kernel_note())")
     fresh, note = probe.stdout.split(" ", 1)
     if fresh != "True":
         if shutil.which("cc") is None and shutil.which("gcc") is None:
             pytest.skip("no C compiler: the install could not build the compiled kernels")
-        pytest.fail(note.strip())
+        if os.environ.get("CI"):
+            pytest.fail(note.strip())
+        pytest.skip(note.strip())
 
 
 @pytest.mark.slow
