@@ -76,6 +76,7 @@ class _State:
     """This process's choice: the compiled module (None: numba's JIT) and why, decided once."""
 
     decided = False
+    switched = False
     aot: ModuleType | None = None
     note: str | None = None
     kernels: list[AotKernel] = []  # noqa: RUF012 - one process-wide list
@@ -91,15 +92,21 @@ def _decide() -> None:
         return
     try:
         module = importlib.import_module(AOT_MODULE)
-    except ImportError:
-        _State.note = (f"cdm-console: the compiled kernels are not built, numba's JIT runs instead (slower start); "
-                       f"build them: {REBUILD}")
+    except ImportError as exc:
+        _State.note = (f"cdm-console: the compiled kernels are not built ({exc}), numba's JIT runs instead (slower "
+                       f"start); build them: {REBUILD}")
         return
     if aot_stamp(module) != kernel_digest():
         _State.note = (f"cdm-console: the compiled kernels are stale (a kernel source changed since they were "
                        f"built), numba's JIT runs instead (slower start); rebuild: {REBUILD}")
         return
     _State.aot = module
+
+
+def switched_to_jit() -> bool:
+    """Whether this process started on the compiled kernels and then switched to the JIT (a kernel called with
+    undeclared argument types, or one without a compiled form)."""
+    return _State.switched
 
 
 def compiled_module() -> ModuleType | None:
@@ -229,7 +236,7 @@ def _to_jit() -> None:
     if _State.aot is None and all(k.dispatcher is not None for k in _State.kernels):
         return
     numba = numba_module()
-    _State.aot = None
+    _State.aot, _State.switched = None, True
     for law in _State.laws:
         numba.extending.register_jitable(law)
     replaced: dict[int, Any] = {}

@@ -83,18 +83,20 @@ def test_a_stale_build_runs_the_jit_kernels_and_says_once_how_to_rebuild() -> No
 def test_arguments_of_an_undeclared_type_switch_the_process_to_the_jit_kernels() -> None:
     """The compiled twin reads its arguments unchecked; any other type goes to numba instead (same value)."""
     probe = _python(
-        "import sys\nimport numpy as np\nfrom cdm_console.model.lims import trig_series as ts\n"
+        "import sys\nimport numpy as np\nfrom cdm_console import jit\n"
+        "from cdm_console.model.lims import trig_series as ts\n"
         "a, b = np.array([0.5, 0.25, -0.125]), np.array([0.0, 0.75, 0.5])\n"
         "compiled = ts.series_value(a, b, 0.3)\nassert 'numba' not in sys.modules\n"
         "as_int = ts.series_value(np.array([1, 2, 3]), np.array([0, 1, 1]), 0.3)\n"
-        "print(compiled, as_int, ts.series_value(a, b, 0.3), type(ts.series_value).__name__, 'numba' in sys.modules)")
+        "print(compiled, as_int, ts.series_value(a, b, 0.3), type(ts.series_value).__name__, 'numba' in sys.modules,\n"
+        "      jit.switched_to_jit())")
     assert probe.returncode == 0, probe.stderr
-    compiled, as_int, again, kind, numba = probe.stdout.split()
+    compiled, as_int, again, kind, numba, switched = probe.stdout.split()
     c1, s1, c2, s2 = np.cos(0.3), np.sin(0.3), np.cos(0.6), np.sin(0.6)
     assert float(compiled) == float(again) == pytest.approx(0.5 + 0.25 * c1 + 0.75 * s1 - 0.125 * c2 + 0.5 * s2,
                                                             rel=1e-15)
     assert float(as_int) == pytest.approx(1 + 2 * c1 + 3 * c2 + s1 + s2, rel=1e-15)
-    assert kind == "CPUDispatcher" and numba == "True"
+    assert kind == "CPUDispatcher" and numba == "True" and switched == "True"
 
 
 def test_a_signature_spelling_the_run_time_check_does_not_know_is_refused() -> None:

@@ -111,6 +111,8 @@ def _kernels() -> str:
     """Which kernels this process (and so each whole process below) runs: compiled ahead of time, or the JIT's."""
     if jit.compiled_module() is not None:
         return f"kernels: compiled ahead of time ({jit.AOT_MODULE}, built from these kernel sources); no numba in a run"
+    if jit.switched_to_jit():
+        return "kernels: numba's JIT (switched from the compiled ones: a kernel was called with undeclared types)"
     return f"kernels: numba's JIT ({jit.kernel_note() or jit.KERNELS_ENV + '=jit'})"
 
 
