@@ -2,7 +2,10 @@
 
 `Runtime` owns one `Simulation` at a time. Every access to it — from the sim thread, from GUI
 callbacks, from the render loop — holds `Runtime.lock`. The sim thread steps control ticks in
-short batches so a GUI callback never waits more than a few milliseconds for the lock. A step
+short batches so a GUI callback never waits more than a few milliseconds for the lock: up to the
+next plot sample in one `step_many` call where the simulation offers one (compiled for the LIMS
+built-in controllers), tick by tick while the operator's hand moves the tip; it sleeps until the
+next sample is due. A step
 that raises, a simulation that reports divergence, or a signal that turns non-finite pauses
 the run and records why: the server keeps serving.
 """
@@ -70,7 +73,7 @@ class Runtime:
         *,
         sample_dt_s: float = 0.01,
         min_sample_wall_s: float = 0.004,
-        pace_period_s: float = 0.004,
+        pace_period_s: float = 0.02,
         batch_budget_s: float = 0.008,
         hand_time_constant_s: float = 0.05,
         max_pull_m: float = 1.0,
@@ -247,7 +250,7 @@ class Runtime:
         wall0, sim0 = self._anchor
         target = math.inf if self.speed is None else sim0 + (now - wall0) * self.speed
         deadline = now + self._batch_budget_s
-        while sim.t + 0.5 * sim.control_dt <= target and self._tick():
+        while sim.t + 0.5 * sim.control_dt <= target and self._tick(self._batch(sim, target)):
             if time.perf_counter() > deadline:
                 break
         now = time.perf_counter()
@@ -258,7 +261,37 @@ class Runtime:
         self._lagging = (target - sim.t) / self.speed > 0.2
         if self._lagging:
             self._anchor = (now, sim.t)
-        return self._pace_period_s
+            return self._pace_period_s
+        # Sleep until the ticks up to the last sample due within `pace_period_s` are due (the next tick if a
+        # sample waits on the wall clock), at most `pace_period_s`: a waking thread pays for cold caches,
+        # so it wakes once for a few samples and steps their ticks in one go.
+        wall0, sim0 = self._anchor
+        spacing = self._sample_spacing_s()
+        samples = max(1, math.floor(self._pace_period_s * self.speed / spacing + 1e-9))
+        due = max(self._last_sample[0] + samples * spacing, sim.t + sim.control_dt)
+        return min(self._pace_period_s, max(0.0, wall0 + (due - sim0) / self.speed - now))
+
+    def _sample_spacing_s(self) -> float:
+        """Sim time between samples: `sample_dt_s`, or `min_sample_wall_s` of wall time at a speed that
+        makes that longer (at max speed the wall clock decides, in `_tick`)."""
+        return self._sample_dt_s if self.speed is None else max(self._sample_dt_s, self._min_sample_wall_s * self.speed)
+
+    def _next_sample_t(self, sim: Simulation) -> float:
+        """The sim time from which the next sample is due (half a tick early: t sums rounded steps)."""
+        return self._last_sample[0] + self._sample_spacing_s() - 0.5 * sim.control_dt
+
+    def _batch(self, sim: Simulation, target: float) -> int:
+        """Ticks for one call: up to `target`, the next sample and the run's end; one while a hand pulls."""
+        if self._hand is not None or self._drag_pending is not None or not hasattr(sim, "step_many"):
+            return 1
+        dt = sim.control_dt
+        per_sample = max(1, round(self._sample_spacing_s() / dt))
+        to_sample = math.ceil((self._next_sample_t(sim) - sim.t) / dt)
+        if not 1 <= to_sample <= per_sample:  # due already (waiting on the wall clock), or no sample yet
+            to_sample = per_sample
+        to_target = math.floor((target - sim.t) / dt + 0.5) if math.isfinite(target) else per_sample
+        to_end = math.ceil((sim.duration_s - 1e-9 - sim.t) / dt - 1e-6)
+        return max(1, min(to_sample, to_target, to_end))
 
     def _measure_rate(self, now: float, t: float) -> None:
         wall_mark, sim_mark = self._rate_mark
@@ -269,26 +302,31 @@ class Runtime:
             self._achieved_speed = (t - sim_mark) / (now - wall_mark)
             self._rate_mark = (now, t)
 
-    def _tick(self) -> bool:
-        """One control tick plus its bookkeeping; False when the run must stop advancing."""
+    def _tick(self, n: int = 1) -> bool:
+        """n control ticks (one call of `step_many` when n > 1) plus their bookkeeping; False when the
+        run must stop advancing."""
         sim = self.sim
         assert sim is not None
-        start = time.perf_counter()
+        start, t0 = time.perf_counter(), sim.t
         try:
-            self._move_hand(sim)
-            sim.step()
+            if n == 1:
+                self._move_hand(sim)
+                sim.step()
+            else:
+                sim.step_many(n)  # type: ignore[attr-defined]  # `_batch` checked that it has one
         except Exception as error:  # a broken model must pause the run, never kill the server
             self._fail(f"the simulation step raised {type(error).__name__}: {error}")
             return False
-        self._ticks += 1
-        self._tick_cost_s += 0.01 * ((time.perf_counter() - start) - self._tick_cost_s)
+        done = max(1, round((sim.t - t0) / sim.control_dt))
+        self._ticks += done
+        self._tick_cost_s += 0.01 * ((time.perf_counter() - start) / done - self._tick_cost_s)
         if not sim.health.ok:
             self._fail(sim.health.reason or "the simulation reported divergence")
             return False
         self._note_latency()
-        wall = time.perf_counter()
-        t_last, wall_last = self._last_sample
-        due = sim.t - t_last >= self._sample_dt_s - 1e-12 and wall - wall_last >= self._min_sample_wall_s
+        wall_last = self._last_sample[1]
+        due = sim.t >= self._next_sample_t(sim) and (
+            self.speed is not None or time.perf_counter() - wall_last >= self._min_sample_wall_s)
         if due and not self._sample_now():
             return False
         if sim.t >= sim.duration_s - 1e-9:
@@ -511,6 +549,9 @@ def _warm_up(sim: Simulation) -> None:
     """
     with contextlib.suppress(Exception):  # reported by the run's own first tick, with the console up
         sim.step()
+        step_many = getattr(sim, "step_many", None)
+        if step_many is not None:
+            step_many(2)  # the batched ticks may have their own kernels
     note = cold_cache_note()
     if note:
         print(note, file=sys.stderr, flush=True)

@@ -10,6 +10,7 @@ import pytest
 
 from cdm_console.console.runtime import Runtime
 from cdm_console.params import ParamError
+from cdm_console.registry import get_kit
 
 from .conftest import load_kit, wait_until
 
@@ -248,3 +249,27 @@ def test_a_result_belongs_to_the_robot_it_was_run_on(runtime: Runtime) -> None:
     assert runtime.result is not None
     runtime.switch(robot="pendulum2")
     assert runtime.result is None
+
+
+def test_the_run_thread_batches_ticks_yet_records_what_tick_by_tick_stepping_records() -> None:
+    """At 1x the run thread steps the LIMS run through `step_many` between samples (compiled where it
+    can): the recorded run equals a fresh one stepped tick by tick, and the history has every sample."""
+    rt = Runtime()
+    rt.load("lims_elbow")
+    rt.start()
+    try:
+        wait_until(lambda: rt.status().ticks >= 400)
+        rt.pause()  # (under the lock: no batch is half done)
+    finally:
+        rt.stop()
+    sim, kit = rt.sim, get_kit("lims_elbow")
+    assert sim is not None and rt.spec is not None
+    fresh = kit.build(rt.spec.experiment, rt.spec.controller)
+    for _ in range(round(sim.t / sim.control_dt)):
+        fresh.step()
+    a, b = sim.record(), fresh.record()
+    assert a.keys() == b.keys() and len(a["t"]) >= 400
+    assert rt.passes < rt.status().ticks / 5  # many ticks per wake-up
+    assert all(np.array_equal(a[c], b[c], equal_nan=True) for c in a)
+    t = rt.history.window(["theta_deg"], 1e9, 10**6)[0]
+    assert np.allclose(np.diff(t), 0.01, atol=1e-9)  # one sample every 10 ms of sim time, none lost
