@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import viser
 from viser.extras import ViserUrdf
+
+from cdm_console.console.urdf_pose import UrdfPose
 
 #: Colour and opacity of the ghost's links.
 GHOST_RGBA = (0.35, 0.55, 1.0, 0.3)
@@ -19,6 +20,7 @@ class GhostRobot:
         self._frame = server.scene.add_frame("/ghost", show_axes=False, visible=False)
         self._urdf = ViserUrdf(server, urdf, root_node_name="/ghost", mesh_color_override=GHOST_RGBA)
         self._joint_names = self._urdf.get_actuated_joint_names()
+        self._posed = UrdfPose(self._urdf)
         self._pose: tuple[float, ...] | None = None
         """The pose drawn last (None: hidden); a frame that changes nothing sends nothing."""
 
@@ -33,7 +35,7 @@ class GhostRobot:
         if pose == self._pose:
             return
         if pose is not None:
-            self._urdf.update_cfg(np.array(pose))
+            self._posed.update(pose)
         if (pose is None) != (self._pose is None):
             self._frame.visible = pose is not None
         self._pose = pose

@@ -18,6 +18,7 @@ from cdm_console.console.drag import DragCallback, DragHandle
 from cdm_console.console.ghost import GhostRobot
 from cdm_console.console.paths import PathLines
 from cdm_console.console.props import Obstacles, TipLoad
+from cdm_console.console.urdf_pose import UrdfPose
 from cdm_console.registry import ROBOTS_DIR, RobotKit
 from cdm_console.sim.simulation import Snapshot
 
@@ -43,6 +44,7 @@ class RobotScene:
         self._frame = scene.add_frame("/robot", show_axes=False)
         self._urdf = ViserUrdf(server, urdf, root_node_name="/robot")
         self._joint_names = self._urdf.get_actuated_joint_names()
+        self._pose = UrdfPose(self._urdf)
         self._ghost = GhostRobot(server, urdf)
         self._cables = CableLines(scene)
         self._paths = PathLines(scene)
@@ -54,7 +56,7 @@ class RobotScene:
     def draw(self, snapshot: Snapshot, drag_target_world_m: np.ndarray | None) -> None:
         """Pose the robot and every prop from one snapshot."""
         angles = snapshot.joint_angles_rad
-        self._urdf.update_cfg(np.array([angles.get(name, 0.0) for name in self._joint_names]))
+        self._pose.update([angles.get(name, 0.0) for name in self._joint_names])
         self._ghost.draw(snapshot.ghost_joint_angles_rad)
         self._cables.draw(snapshot.cables)
         self._paths.draw(snapshot.paths)

@@ -112,3 +112,16 @@ def handle_uuid(handle: Any) -> str:
     if not isinstance(uuid, str):
         raise ViserInternalsChanged("a GUI handle has no _impl.uuid")
     return uuid
+
+
+def urdf_joint_frames(urdf: Any) -> tuple[list[Any], list[viser.SceneNodeHandle], float]:
+    """The yourdfpy joints a `ViserUrdf` poses, the scene frame of each (in the same order) and its scale
+    (checked against viser's own `update_cfg` by tests/console/test_urdf_pose.py)."""
+    joints = getattr(urdf, "_joint_map_values", None)
+    frames = getattr(urdf, "_joint_frames", None)
+    scale = getattr(urdf, "_scale", None)
+    if not isinstance(joints, list) or not isinstance(frames, list) or len(joints) != len(frames):
+        raise ViserInternalsChanged("ViserUrdf keeps no _joint_map_values paired with _joint_frames")
+    if not isinstance(scale, (int, float)) or not all(isinstance(f, viser.SceneNodeHandle) for f in frames):
+        raise ViserInternalsChanged("ViserUrdf's joint frames are not scene nodes with a numeric _scale")
+    return joints, frames, float(scale)
