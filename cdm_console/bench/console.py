@@ -4,12 +4,14 @@ Starts the LIMS console in this process (as `cdm-console serve` does, Experiment
 one tab in Debian's headless Chromium through Playwright (flags of the project's design notes; WebGL
 in SwiftShader), waits for it to connect, then measures over N seconds: this process's CPU time
 (every server thread: simulation, scene and plot loops, websocket; the browser is another process),
-the scene and plot update rates, and the simulated speed. The target: at most 15 % of one core with
+the scene and plot update rates, the simulated speed, and the CPU seconds per simulated second
+(which a loaded machine that cannot keep 1x inflates less). The target: at most 15 % of one core with
 the scene kept at the console's render rate (40 Hz), to 3 %.
 """
 
 from __future__ import annotations
 
+import math
 import resource
 import time
 from pathlib import Path
@@ -90,10 +92,11 @@ def bench_console(seconds: float) -> int:
     finally:
         app.stop()
     print(f"console over {seconds:g} s: {'':10} {'scene Hz':>9} {'plots Hz':>9} {'server CPU':>11} {'speed':>6} "
-          f"{'tick us':>8}")
+          f"{'tick us':>8} {'CPU s/sim s':>12}")
     for name, row in rows.items():
+        per_sim_s = row["server_cpu_pct"] / 100.0 / row["achieved_speed"] if row["achieved_speed"] else math.nan
         print(f"  {name:28} {row['scene_hz']:9.1f} {row['plot_hz']:9.1f} {row['server_cpu_pct']:10.1f}% "
-              f"{row['achieved_speed']:6.2f} {row['tick_us']:8.0f}")
+              f"{row['achieved_speed']:6.2f} {row['tick_us']:8.0f} {per_sim_s:12.3f}")
     tab, render_hz = rows["one Chromium tab"], 1.0 / app._render_period_s
     met = tab["server_cpu_pct"] <= CPU_TARGET_PCT and tab["scene_hz"] >= 0.97 * render_hz
     print(f"target: server <= {CPU_TARGET_PCT:g} % of one core at 1x with one tab, scene at {render_hz:g} Hz: "
