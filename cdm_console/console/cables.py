@@ -22,6 +22,11 @@ def segments(points_world_m: np.ndarray) -> np.ndarray:
     return np.stack([p[:-1], p[1:]], axis=1)
 
 
+def _colors(rgb: tuple[int, int, int], shape: tuple[int, ...]) -> np.ndarray:
+    """One colour for every segment end of a line."""
+    return np.broadcast_to(np.asarray(rgb, dtype=np.uint8), shape).copy()
+
+
 def cable_label(cable: CableView) -> str:
     """'F1 18.8 N', flagged when low or slack."""
     return f"{cable.name} {cable.tension_n:.1f} N{SUFFIX[tension_state(cable.tension_n, cable.low_limit_n)]}"
@@ -43,7 +48,6 @@ class CableLines:
             segs = segments(cable.points_world_m)
             state = tension_state(cable.tension_n, cable.low_limit_n)
             rgb = tension_rgb(cable.tension_n, cable.low_limit_n, cable.high_limit_n)
-            colors = np.broadcast_to(np.asarray(rgb, dtype=np.uint8), segs.shape).copy()
             text = cable_label(cable)
             anchor = segs[len(segs) // 2].mean(axis=0)
             line = self._lines.get(cable.name)
@@ -51,7 +55,7 @@ class CableLines:
                 if line is not None:
                     line.remove()
                 self._lines[cable.name] = self._scene.add_line_segments(
-                    f"{self._root}/{cable.name}", segs, colors, thickness=THICKNESS_M[state]
+                    f"{self._root}/{cable.name}", segs, _colors(rgb, segs.shape), thickness=THICKNESS_M[state]
                 )
                 self._labels[cable.name] = self._scene.add_label(
                     f"{self._root}/{cable.name}_label", text, position=anchor, font_screen_scale=0.7
@@ -61,11 +65,15 @@ class CableLines:
             line.points = segs
             label = self._labels[cable.name]
             label.position = anchor
-            if self._shown[cable.name] != (state, rgb, text):
-                line.colors = colors
+            shown_state, shown_rgb, shown_text = self._shown[cable.name]
+            # Each property only when it changed: the label's tension changes far more often than its colour.
+            if rgb != shown_rgb:
+                line.colors = _colors(rgb, segs.shape)
+            if state != shown_state:
                 line.thickness = THICKNESS_M[state]
+            if text != shown_text:
                 label.text = text
-                self._shown[cable.name] = (state, rgb, text)
+            self._shown[cable.name] = (state, rgb, text)
 
     def remove(self) -> None:
         """Remove every cable node."""

@@ -52,17 +52,26 @@ class SignalHistory:
 
         Names the history does not hold come back as NaN columns.
         """
-        names = list(names)
-        order = (np.arange(self._count) + self._head - self._count) % self._capacity
-        t = self._t[order]
+        return self.windows([names], span_s, max_points)[0]
+
+    def windows(self, groups: Iterable[Iterable[str]], span_s: float, max_points: int) -> list[tuple[np.ndarray, ...]]:
+        """`window` for each group of names (one per chart), finding the window's rows once for all of them."""
+        rows = (np.arange(self._count) + self._head - self._count) % self._capacity
+        t = self._t[rows]
         if t.size:
-            order = order[t >= t[-1] - span_s]
+            rows = rows[t >= t[-1] - span_s]
+        finite = np.isfinite(self._values[rows])
+        return [self._thinned(rows, finite, list(names), max_points) for names in groups]
+
+    def _thinned(self, rows: np.ndarray, finite: np.ndarray, names: list[str],
+                 max_points: int) -> tuple[np.ndarray, ...]:
+        """The window's columns for `names`, from its `rows` (and which of their values are `finite`)."""
         known = [self._index[name] for name in names if name in self._index]
         # uPlot cannot scale an axis through NaN: rows where a shown signal is undefined are left out.
-        order = order[np.all(np.isfinite(self._values[np.ix_(order, known)]), axis=1)] if known else order
+        order = rows[np.all(finite[:, known], axis=1)] if known else rows
         stride = max(1, -(-order.size // max_points))
         # Thin from the newest sample backwards so the latest value is always drawn.
         order = order[::-1][::stride][::-1]
         columns = [self._values[order, self._index[name]] if name in self._index else np.full(order.size, np.nan)
                    for name in names]
-        return (self._t[order].copy(), *columns)
+        return (self._t[order], *columns)

@@ -52,6 +52,8 @@ def scales_for(view: AxisView) -> dict[str, uplot.Scale]:
 
 def shown_columns(columns: tuple[np.ndarray, ...], view: AxisView) -> tuple[np.ndarray, ...]:
     """t, the signals as `view` shows them, and the marks (untouched)."""
+    if view.exponent == 0 and not view.offset:  # shown as they are: no copies
+        return columns
     return (columns[0], *(view.show(column) for column in columns[1:-1]), columns[-1])
 
 
@@ -106,7 +108,8 @@ class PlotPanel:
     def collect(self, history: SignalHistory, window_s: float,
                 changes: Sequence[Change] = ()) -> list[ChartData]:
         """Copy the last `window_s` seconds of every chart's signals out of the history, with the change marks."""
-        return [with_marks(history.window(spec.signals, window_s, self._max_points), changes) for spec in self.specs]
+        windows = history.windows([spec.signals for spec in self.specs], window_s, self._max_points)
+        return [with_marks(columns, changes) for columns in windows]
 
     def send(self, data: list[ChartData]) -> None:
         """Push one frame of chart data (as returned by `collect`) to the browsers."""
