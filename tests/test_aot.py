@@ -40,14 +40,15 @@ def _python(code: str, **env: str) -> subprocess.CompletedProcess[str]:
 
 @pytest.fixture(scope="module")
 def fresh_build() -> None:
-    """The compiled module must be fresh in CI (a fresh install with a C compiler builds it); a working tree
-    whose kernel sources changed since its last build skips these tests with the line saying how to rebuild."""
+    """The compiled module must be built wherever a C compiler is (the install builds it; missing means that
+    build failed); a working tree whose kernel sources changed since its last build skips these tests with the
+    line saying how to rebuild, except in CI, whose fresh install cannot be stale."""
     probe = _python("from cdm_console import jit; m = jit.compiled_module(); print(m is not None, jit.kernel_note())")
     fresh, note = probe.stdout.split(" ", 1)
     if fresh != "True":
         if shutil.which("cc") is None and shutil.which("gcc") is None:
             pytest.skip("no C compiler: the install could not build the compiled kernels")
-        if os.environ.get("CI"):
+        if os.environ.get("CI") or "stale" not in note:
             pytest.fail(note.strip())
         pytest.skip(note.strip())
 
