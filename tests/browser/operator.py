@@ -34,8 +34,14 @@ def client_of(app: ConsoleApp, page_index: int = -1) -> viser.ClientHandle:
 
 
 def canvas_pixels(page: Page) -> np.ndarray:
-    """The 3D view as an (H, W, 3) uint8 array."""
-    png = page.locator("canvas[data-engine]").screenshot()
+    """The 3D view as an (H, W, 3) uint8 array.
+
+    The page's pixels inside the canvas's box: an element screenshot first waits for the element to
+    stand still over two animation frames, which a loaded machine once failed to see within 300 ms.
+    """
+    box = page.locator("canvas[data-engine]").bounding_box(timeout=30_000)
+    assert box is not None, "the 3D view is not shown"
+    png = page.screenshot(clip=box)
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
