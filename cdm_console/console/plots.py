@@ -23,6 +23,7 @@ from cdm_console.console.change_marks import (
     with_marks,
 )
 from cdm_console.console.history import SignalHistory
+from cdm_console.console.viser_hooks import set_uplot_data
 from cdm_console.sim.simulation import PlotSpec
 
 ChartData = tuple[tuple[np.ndarray, ...], str]
@@ -123,7 +124,7 @@ class PlotPanel:
                 handle.remove()
                 self.views[k] = view
             else:
-                handle.data = shown_columns(columns, view)
+                set_uplot_data(handle, shown_columns(columns, view))
 
     def remove(self) -> None:
         """Remove every chart."""

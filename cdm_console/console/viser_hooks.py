@@ -14,6 +14,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
 import viser
 import websockets.asyncio.server as ws_server
 from websockets.asyncio.server import ServerConnection
@@ -125,3 +126,20 @@ def urdf_joint_frames(urdf: Any) -> tuple[list[Any], list[viser.SceneNodeHandle]
     if not isinstance(scale, (int, float)) or not all(isinstance(f, viser.SceneNodeHandle) for f in frames):
         raise ViserInternalsChanged("ViserUrdf's joint frames are not scene nodes with a numeric _scale")
     return joints, frames, float(scale)
+
+
+def set_uplot_data(handle: viser.GuiUplotHandle, columns: tuple[np.ndarray, ...]) -> None:
+    """`handle.data = columns` without viser's per-assignment type casting (~90 µs a chart: it builds
+    numpy typing aliases for every comparison). The columns must be new float64 arrays nobody changes
+    afterwards; viser's own assignment keeps them the same way for a tuple. A removed chart is refused
+    as viser refuses it."""
+    impl = getattr(handle, "_impl", None)
+    props = getattr(impl, "props", None)
+    queue = getattr(handle, "_queue_update", None)
+    if props is None or not hasattr(props, "data") or not callable(queue) or not hasattr(impl, "removed"):
+        raise ViserInternalsChanged("a uPlot handle has no _impl.props.data, _impl.removed or _queue_update")
+    if impl.removed:
+        raise RuntimeError("Cannot assign to 'data' on a removed GuiUplotHandle.")
+    data = tuple(np.asarray(column, dtype=np.float64) for column in columns)
+    props.data = data
+    queue("data", data)

@@ -12,8 +12,10 @@ import urllib.request
 from collections.abc import Iterator
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 import viser
+import viser.uplot as uplot
 import websockets.asyncio.server as ws_server
 from websockets.datastructures import Headers
 from websockets.http11 import Response
@@ -96,3 +98,26 @@ def test_missing_internals_fail_loudly() -> None:
         viser_hooks.gui_handle(bare, "x")
     with pytest.raises(ViserInternalsChanged):
         viser_hooks.handle_uuid(object())
+
+
+def test_uplot_data_set_through_the_hook_is_what_visers_own_assignment_sends(server: viser.ViserServer) -> None:
+    columns = (np.linspace(0.0, 1.0, 50), np.sin(np.linspace(0.0, 1.0, 50)), np.arange(50))  # the last is int
+    series = tuple(uplot.Series(label=str(k)) for k in range(3))
+    own, hooked = (server.gui.add_uplot(tuple(np.zeros(1) for _ in columns), series) for _ in range(2))
+    sent: list[object] = []
+    websock = server._websock_server
+    original = websock.queue_message
+    websock.queue_message = sent.append  # type: ignore[method-assign]
+    try:
+        own.data = columns
+        viser_hooks.set_uplot_data(hooked, columns)
+    finally:
+        websock.queue_message = original  # type: ignore[method-assign]
+    (mine,), (theirs,) = ([m for m in sent if m.uuid == h._impl.uuid] for h in (hooked, own))
+    assert mine.updates.keys() == theirs.updates.keys() == {"data"}
+    for a, b in zip(mine.updates["data"], theirs.updates["data"], strict=True):
+        assert a.dtype == b.dtype == np.float64 and np.array_equal(a, b)
+    assert all(np.array_equal(a, b) for a, b in zip(hooked.data, own.data, strict=True))
+    hooked.remove()
+    with pytest.raises(RuntimeError, match="removed"):
+        viser_hooks.set_uplot_data(hooked, columns)
