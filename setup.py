@@ -10,6 +10,7 @@ compiler, say) the install goes on without it and runs use numba's JIT, saying s
 Everything else is in pyproject.toml.
 """
 
+import os
 import sys
 from pathlib import Path
 
@@ -31,6 +32,10 @@ class BuildKernels(build_ext):
             if ext.name != KERNELS:
                 self.build_extension(ext)
                 continue
+            if _jit_only():
+                self.extensions.remove(ext)
+                self.announce("the ahead-of-time kernels were not built: the environment asks for the JIT", level=2)
+                continue
             try:
                 self._build_kernels(ext)
             except Exception as exc:  # any failure leaves the JIT kernels, which need no build
@@ -48,6 +53,14 @@ class BuildKernels(build_ext):
         for name in _COPIED:
             setattr(ext, name, getattr(compiled, name))
         self.build_extension(ext)
+
+
+def _jit_only() -> bool:
+    """Whether the build environment asks for numba's JIT kernels only (`jit.KERNELS_ENV`=jit), as a run can."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from cdm_console import jit
+
+    return os.environ.get(jit.KERNELS_ENV) == "jit"
 
 
 setup(

@@ -19,6 +19,8 @@ from pathlib import Path
 
 import pytest
 
+from cdm_console import jit
+
 ROOT = Path(__file__).resolve().parents[2]
 #: What a build needs from the checkout.
 SOURCES = ("cdm_console", "robots", "static", "pyproject.toml", "setup.py", "README.md")
@@ -36,8 +38,10 @@ def venv(tmp_path_factory: pytest.TempPathFactory) -> Path:
         else:
             shutil.copy2(source, src / name)
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "-q"]
+    # The kernels compiled ahead of time are tested on the install (tests/test_aot.py); this wheel is about the
+    # package's data, so it leaves them out (minutes of LLVM on a loaded machine) and runs on numba's JIT.
     subprocess.run([*pip, "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-w", base / "dist", src],
-                   check=True, timeout=120)
+                   check=True, timeout=300, env=os.environ | {jit.KERNELS_ENV: "jit"})
     (wheel,) = (base / "dist").glob("cdm_console-*.whl")
     env = base / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", env], check=True, timeout=60)
@@ -79,6 +83,7 @@ def serve_and_stop(process: subprocess.Popen[str], url_pattern: str, timeout_s: 
 def _env(tmp_path: Path) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if k not in ("CDM_CONSOLE_SESSIONS", "PYTHONPATH")}
     env["XDG_DATA_HOME"] = str(tmp_path / "data")
+    env[jit.KERNELS_ENV] = "jit"  # the wheel was built without the compiled kernels (see `venv`)
     return env
 
 
