@@ -33,6 +33,7 @@ from cdm_console.calibration.zero_offset_procedure import ZeroOffsetCalibration
 from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.runtime import Runtime
+from cdm_console.console.typed_value import typed_number
 from cdm_console.kits.lims_elbow import KIT
 from cdm_console.params import ParamError
 from cdm_console.sim.simulation import PlotSpec, Snapshot
@@ -46,6 +47,8 @@ RIG_ROBOT = KIT.name
 """The robot the wizard calibrates: its rig is drawn in that robot's 3D view."""
 CONTROL_DT_S = 1e-3
 """The LIMS elbow's joint-loop period: one procedure tick."""
+LOAD = next(p for p in FKIN_PARAMS if p.name == "known_load_kg")
+"""The known load the operator types on the wizard's load step (its bounds are the parameter's)."""
 
 
 class CalibrateTab:
@@ -73,9 +76,9 @@ class CalibrateTab:
                 self.start_button = gui.add_button("Start", icon=viser.Icon.PLAYER_PLAY)
                 self.step_md = gui.add_markdown("No procedure running. Choose one and press **Start**.")
                 self.progress = gui.add_progress_bar(0.0, animated=False)
-                load = next(p for p in FKIN_PARAMS if p.name == "known_load_kg")
-                self.load_input = gui.add_number("Known load (kg)", load.default, min=load.low, max=load.high,
-                                                 step=load.step, disabled=True, hint=load.description)
+                with gui.add_form(None) as self.load_form:  # Enter (or Next) hands the typed text to the server
+                    self.load_input = gui.add_text("Known load (kg)", f"{LOAD.default:g}", disabled=True,
+                                                   hint=f"{LOAD.description}; Enter or Next applies it")
                 self.next_button = gui.add_button("Next", icon=viser.Icon.ARROW_RIGHT, disabled=True)
                 self.back_button = gui.add_button("Back", icon=viser.Icon.ARROW_LEFT, disabled=True)
                 self.retry_button = gui.add_button("Retry", icon=viser.Icon.REFRESH, disabled=True)
@@ -94,12 +97,12 @@ class CalibrateTab:
                 self.activate_button = gui.add_button("Activate")
                 self.rollback_button = gui.add_button("Roll back")
         self.start_button.on_click(self._guarded(lambda _: self.start(self.choice.value)))
-        self.next_button.on_click(self._guarded(lambda _: self._act(Procedure.advance)))
+        self.next_button.on_click(self._guarded(lambda _: self._advance()))
         self.back_button.on_click(self._guarded(lambda _: self._act(Procedure.back)))
         self.retry_button.on_click(self._guarded(lambda _: self._act(Procedure.retry)))
         self.abort_button.on_click(self._guarded(lambda _: self._act(Procedure.abort)))
         self.use_button.on_click(self._guarded(lambda _: self.use_saved()))
-        self.load_input.on_update(self._guarded(lambda _: self._enter_load()))
+        self.load_form.on_submit(self._guarded(lambda _: self._enter_load()))
         self.saved.on_update(self._guarded(lambda _: self._show_saved()))
         self.live_choice.on_update(self._guarded(lambda _: self._use_in_live_run()))
         self.activate_button.on_click(self._guarded(lambda _: self._manage(self.saved.value)))
@@ -119,7 +122,7 @@ class CalibrateTab:
             rig = Rig(KIT, self._live_overrides())
             if which == PROCEDURES[0]:
                 self.procedure = FkinCalibration(rig, root=self._root)
-                self.load_input.value = self.procedure.params["known_load_kg"]
+                self.load_input.value = f"{self.procedure.params['known_load_kg']:g}"
             else:
                 self.procedure = ZeroOffsetCalibration(rig, "latest", root=self._root)
             self._report(f"Calibration: {which} started")
@@ -169,17 +172,18 @@ class CalibrateTab:
         self.live_choice.value = saved  # runs `_use_in_live_run`, as the operator's choice would
         self.refresh()
 
+    def _advance(self) -> None:
+        """Next: the load typed on the step that asks for it is applied first (refused, nothing advances)."""
+        with self._lock:
+            self._enter_load()
+            self._act(Procedure.advance)
+
     def _enter_load(self) -> None:
+        """Apply the known load typed, on the step that asks for it; garbage is refused quoting it."""
         with self._lock:
             p = self.procedure
-            if p is not None and "known_load_kg" in p.current.inputs:
-                typed = self.load_input.value
-                try:
-                    p.set_input("known_load_kg", float(typed))
-                except ParamError as error:
-                    kept = p.params["known_load_kg"]
-                    self.load_input.value = kept
-                    raise ParamError(f"{error}; the procedure keeps {kept} kg") from error
+            if p is not None and p.state == ACTIVE and "known_load_kg" in p.current.inputs:
+                p.set_input("known_load_kg", typed_number(self.load_input, LOAD, p.params["known_load_kg"]))
                 self.refresh()
 
     def _manage(self, calibration_id: str | None) -> None:

@@ -24,7 +24,8 @@ from matplotlib.figure import Figure
 
 from cdm_console.console.runtime import Runtime
 from cdm_console.console.sharing import Sharing
-from cdm_console.params import ParamError
+from cdm_console.console.typed_value import typed_number
+from cdm_console.params import Param, ParamError
 from cdm_console.studies import store
 from cdm_console.studies.grid import GridView, grid_view
 from cdm_console.studies.report import figures
@@ -45,6 +46,10 @@ Report = Callable[[str], None]
 NONE = "(none)"
 #: The launch buttons and the kind of study each starts.
 KIND_OF = {"Grid": "grid", "Monte-Carlo": "mc", "Tune": "tune"}
+DRAWS = Param("draws", 20, low=1, high=10_000, integer=True, description="Runs a Monte-Carlo study draws")
+"""The Monte-Carlo draws typed in the form (parsed here, so garbage is refused as typed)."""
+BUDGET = Param("budget", 40, low=1, high=10_000, integer=True, description="Runs a tuning study may spend")
+"""The tuning budget typed in the form."""
 #: Least wall time between two redraws of the figure while rows arrive (the last one always draws).
 REDRAW_S = 0.5
 
@@ -89,6 +94,8 @@ class StudiesTab:
         self._cells: list[viser.GuiButtonGroupHandle] = []
         self.spec: StudySpec | None = None
         self.rows: dict[int, dict[str, Any]] = {}
+        self._counts = {p.name: int(p.default) for p in (DRAWS, BUDGET)}
+        """The draws and the tuning budget in use: the last ones typed that were accepted."""
         with container:
             with gui.add_folder("New study"):
                 self.param1 = gui.add_dropdown("Parameter 1", (NONE,))
@@ -96,8 +103,8 @@ class StudiesTab:
                                                                "tuning: LOW:HIGH")
                 self.param2 = gui.add_dropdown("Parameter 2", (NONE,))
                 self.range2 = gui.add_text("Range 2", "")
-                self.draws = gui.add_number("Monte-Carlo draws", 20, min=1, max=10_000, step=1)
-                self.budget = gui.add_number("Tuning budget (runs)", 40, min=1, max=10_000, step=1)
+                self.draws = gui.add_text("Monte-Carlo draws", f"{DRAWS.default}", hint=DRAWS.description)
+                self.budget = gui.add_text("Tuning budget (runs)", f"{BUDGET.default}", hint=BUDGET.description)
                 self.objective = gui.add_text("Objective", "", hint="metric to rank by (tuning: to minimise); "
                                                                     "empty: the run's first")
                 self.constraints = gui.add_text("Constraints", "", hint="METRIC OP NUMBER; ... e.g. tau_exceed_s == 0")
@@ -180,14 +187,20 @@ class StudiesTab:
         if kind == "grid":
             axes = tuple(Axis(p, tuple(axis_values(r, f"Range of {p}"))) for p, r in chosen)
         if kind == "tune":
-            gains = dict(parse_gain(f"{p}={r}") for p, r in chosen)
-            tuning = Tuning(gains, int(self.budget.value))
+            budget = self._count(self.budget, BUDGET)
+            tuning = Tuning(dict(parse_gain(f"{p}={r}") for p, r in chosen), budget)
         varied = {a.name for a in axes} | set(tuning.gains if tuning else ())
         constraints = tuple(Constraint.parse(c) for c in self.constraints.value.split(";") if c.strip())
         return StudySpec(name, kind, run.robot, run.experiment, run.controller, calibration,
                          {k: v for k, v in base.items() if k not in varied}, axes,
-                         draws=int(self.draws.value) if kind == "mc" else 0, tuning=tuning, constraints=constraints,
+                         draws=self._count(self.draws, DRAWS) if kind == "mc" else 0, tuning=tuning,
+                         constraints=constraints,
                          objective=self.objective.value.strip())
+
+    def _count(self, box: viser.GuiTextHandle, param: Param) -> int:
+        """The count typed in `box`, parsed here; garbage is refused quoting it and the last count stays."""
+        self._counts[param.name] = count = int(typed_number(box, param, self._counts[param.name]))
+        return count
 
     def _work(self, spec: StudySpec) -> None:
         from cdm_console.studies.cluster import dask_client

@@ -16,12 +16,26 @@ import viser
 from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.param_widgets import ParamWidgets, Refused, param_label
-from cdm_console.params import ParamError
+from cdm_console.params import Param, ParamError
 
 
 def refusal(label: str, text: str, error: ParamError, kept: Any) -> str:
     """The refusal line: what was typed (quoted as is), for which parameter, why, and what stays."""
     return f'Refused "{text}" typed for {label}: {error}. Kept {kept!r}.'
+
+
+def typed_number(box: viser.GuiTextHandle, param: Param, kept: Any) -> Any:
+    """The number typed in a text `box`, parsed by the server with `param`'s rules (the box's own check).
+
+    Garbage raises `ParamError` with the refusal line quoting the text, and the box shows `kept`
+    (the value that stays in use) again.
+    """
+    text = box.value
+    try:
+        return param.parse(text)
+    except ParamError as error:
+        box.value = f"{kept:g}"
+        raise ParamError(refusal(box.label, text, error, kept)) from None
 
 
 class TypedValue:

@@ -17,7 +17,7 @@ from cdm_console.calibration import store
 from cdm_console.console.app import ConsoleApp
 from cdm_console.sessions.store import ROOT_ENV
 
-from .operator import canvas_pixels, changed_fraction, open_console, view_when
+from .operator import canvas_pixels, changed_fraction, open_console, text_box, view_when
 
 playwright = pytest.importorskip("playwright.sync_api")
 CHROMIUM = Path("/usr/bin/chromium")
@@ -99,9 +99,9 @@ def walk_wizard(page: object, app: ConsoleApp, *, load_kg: float | None = None, 
         title = step.inner_text()
         titles.append(title)
         if "Hang the known load" in title and load_kg is not None:
-            field = page.get_by_label("Known load (kg)")
+            field = text_box(page, "Known load (kg)")
             field.fill(str(load_kg))
-            field.press("Tab")
+            field.press("Enter")
             expect(page.get_by_text(f"Known load used: {load_kg:g} kg")).to_be_visible(timeout=20_000)
         saving = "Save and activate" in title
         if saving:

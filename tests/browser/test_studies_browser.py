@@ -101,7 +101,7 @@ def test_tune_one_gain_and_load_the_best_point(studies_console: ConsoleApp, brow
     fill(page, "Objective", "mae_deg")
     fill(page, "Constraints", "tau_exceed_s == 0")
     wait_until(lambda: (tab.param1.value, tab.range1.value, tab.param2.value, tab.budget.value, tab.objective.value,
-                        tab.constraints.value) == ("A", "300:1500", "(none)", 4, "mae_deg", "tau_exceed_s == 0"))
+                        tab.constraints.value) == ("A", "300:1500", "(none)", "4", "mae_deg", "tau_exceed_s == 0"))
     page.get_by_role("button", name="Tune").click()
     expect(page.get_by_text(re.compile(r"\(tune\): \d of 4 runs"))).to_be_visible(timeout=30_000)
     wait_until(lambda: not tab.running, timeout_s=STUDY_TIMEOUT_S)

@@ -1,4 +1,4 @@
-"""Typed garbage in the Tune tab is refused quoting it, in whichever box of the page it is typed.
+"""Typed garbage is refused quoting it, in whichever box of the page it is typed: Tune, Calibrate, Studies.
 
 viser's number box beside each slider parses typed text in the browser ("5,5" becomes 55) and
 is hidden: the operator reads each slider's value on its thumb and types exact values in "Type
@@ -69,3 +69,41 @@ def test_garbage_is_refused_in_every_box_and_sliders_show_their_values(console: 
         sees(page, f'Refused "{garbage}" typed for {label}')
         assert widgets.values == before and console.runtime.sim.params.as_dict() == before
     assert shows(page, held)
+
+
+def test_garbage_in_the_known_load_and_the_study_counts_is_refused_and_changes_nothing(console: ConsoleApp,
+                                                                                       page: Page) -> None:
+    calibrate, studies = console.calibrate, console.studies
+    calibrate.real_time.value = False  # the first slow motion test as fast as the simulation goes
+    open_tab(page, "Calibrate")
+    page.get_by_role("button", name="Start").click()
+    for title in ("Slow motion test 1", "Hang the known load"):
+        next_button = page.get_by_role("button", name="Next")
+        expect(next_button).to_be_enabled(timeout=60_000)
+        next_button.click()
+        sees(page, title, timeout_s=60)
+    p = calibrate.procedure
+    assert p is not None and p.current.key == "attach_load"
+    kept = p.params["known_load_kg"]
+    load = text_box(page, "Known load (kg)")
+    expect(load).to_be_enabled()
+    for garbage in GARBAGE:
+        load.fill(garbage)
+        load.press("Enter")
+        sees(page, f'Refused "{garbage}" typed for Known load (kg)')
+        expect(load).to_have_value(f"{kept:g}")  # the box shows the mass still in use again
+        load.fill(garbage)
+        console.report("")
+        page.get_by_role("button", name="Next").click()  # Next applies the typed load first: refused, it stays
+        wait_for(lambda g=garbage: f'Refused "{g}" typed for Known load (kg)' in console.header.notice)
+        expect(load).to_have_value(f"{kept:g}")
+        assert p.current.key == "attach_load" and p.params["known_load_kg"] == kept
+    open_tab(page, "Studies")
+    for label, launch, in_use in (("Monte-Carlo draws", "Monte-Carlo", "20"), ("Tuning budget (runs)", "Tune", "40")):
+        box = text_box(page, label)
+        for garbage in GARBAGE:
+            box.fill(garbage)
+            page.get_by_role("button", name=launch).click()
+            sees(page, f'Refused "{garbage}" typed for {label}')
+            expect(box).to_have_value(in_use)
+            assert not studies.running and studies.spec is None  # nothing launched
