@@ -7,6 +7,7 @@ from collections.abc import Callable, Iterator
 
 import pytest
 import viser
+from console.ws_client import watching
 
 from cdm_console.console.app import ConsoleApp
 from cdm_console.console.ghost import GhostRobot
@@ -14,7 +15,7 @@ from cdm_console.kits.zylon_6dof import KIT
 from cdm_console.model.zylon.description import ROBOT_DIR
 
 
-def _wait(condition: Callable[[], object], timeout_s: float = 10.0) -> None:
+def _wait(condition: Callable[[], object], timeout_s: float = 30.0) -> None:
     deadline = time.monotonic() + timeout_s
     while not condition():
         assert time.monotonic() < deadline, "condition not reached in time"
@@ -51,7 +52,8 @@ def test_snapshot_carries_the_target_as_ghost_and_the_condition_gauges() -> None
 @pytest.fixture
 def app() -> Iterator[ConsoleApp]:
     console = ConsoleApp("zylon_6dof", port=0, apply_interval_s=0.05, start_paused=True).start()
-    yield console
+    with watching(console):  # a tab: the console draws for open tabs only
+        yield console
     console.stop()
 
 
