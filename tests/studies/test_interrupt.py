@@ -20,10 +20,16 @@ ARGS = ["study", "grid", "--name", "long", "--experiment", "exp1", "--vary", "ta
 TIMEOUT_S = 240
 
 
+def _ctrl_c_as_in_a_terminal() -> None:
+    """In the child: SIGINT back to its default, as a terminal's command has it. A suite started in the background
+    of a shell without job control inherits SIGINT ignored, and Python then leaves it ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_keeps_rows_and_resume_finishes(root: Path) -> None:
     cli = [sys.executable, "-m", "cdm_console.cli"]
     proc = subprocess.Popen([*cli, *ARGS], env={**os.environ}, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True, preexec_fn=_ctrl_c_as_in_a_terminal)
     rows_file = store.study_dir("long") / store.ROWS_FILE
     deadline = time.monotonic() + TIMEOUT_S
     while not rows_file.is_file():
@@ -51,6 +57,7 @@ def test_ctrl_c_while_the_cluster_starts_is_held_until_it_is_up() -> None:
     from cdm_console.studies.cluster import _ctrl_c_deferred
 
     reached_end = False
+    before = signal.getsignal(signal.SIGINT)
     try:
         with _ctrl_c_deferred():
             signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)  # delivered to this thread now
@@ -59,4 +66,4 @@ def test_ctrl_c_while_the_cluster_starts_is_held_until_it_is_up() -> None:
         assert reached_end
     else:
         raise AssertionError("the held Ctrl-C was not raised")
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before
