@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from console.conftest import load_kit, wait_until
+from console.ws_client import watching
 
 from cdm_console.console.app import ConsoleApp
 from cdm_console.sessions.session import load_session
@@ -21,7 +22,8 @@ def app(root: Path) -> Iterator[ConsoleApp]:
     """A console on the pendulum, started paused, storing sessions under the test's root."""
     console = ConsoleApp("pendulum", port=0, kit_loader=load_kit, robots=["pendulum"], apply_interval_s=0.05,
                          start_paused=True).start()
-    yield console
+    with watching(console):  # a tab: the console draws the live run for open tabs only
+        yield console
     console.stop()
 
 
