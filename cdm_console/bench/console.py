@@ -48,14 +48,21 @@ def sample(app: Any, seconds: float) -> dict[str, float]:
     }
 
 
+#: How long a page action or the page's first connection may take before it counts as failed (s).
+PAGE_WAIT_S = 120.0
+
+
 def open_console(browser: Any, app: Any, viewport: dict[str, int]) -> Any:
     """A new tab on the console, once its 3D view is up and the server knows the tab."""
     before = set(app.server.get_clients()) if app.server else set()
     page = browser.new_page(viewport=viewport)
+    # On a loaded 2-core machine a page rendering the 3D view and six live charts gets few animation frames,
+    # and Playwright waits for two before it clicks: every action waits up to PAGE_WAIT_S, never failing early.
+    page.set_default_timeout(PAGE_WAIT_S * 1000)
     page.goto(app.url)
-    page.wait_for_selector("canvas[data-engine]", timeout=60_000)
-    page.get_by_role("tab", name="Run").wait_for(timeout=30_000)
-    deadline = time.monotonic() + 30
+    page.wait_for_selector("canvas[data-engine]")
+    page.get_by_role("tab", name="Run").wait_for()
+    deadline = time.monotonic() + PAGE_WAIT_S
     while app.server is not None and not set(app.server.get_clients()) - before:
         if time.monotonic() > deadline:
             raise TimeoutError("the page never connected")

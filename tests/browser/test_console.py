@@ -197,7 +197,9 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     k2_label = "K₂ — cable-loop velocity gain [N·m·s/rad]"
     k2 = slider(page, k2_label)
     type_value(page, k2_label, "0")
-    wait_for(lambda: "diverged" in runtime.status().fault)
+    # two steps, so that a failure says which one: the typed gain reaching the run, then the run stopping itself
+    wait_for(lambda: runtime.sim is not None and (runtime.sim.params["K2"] == 0.0 or runtime.status().fault), 60.0)
+    wait_for(lambda: "diverged" in runtime.status().fault, 60.0)
     open_tab(page, "Status")
     sees(page, "Stopped")
     sees(page, "diverged")
