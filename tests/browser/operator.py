@@ -26,6 +26,15 @@ def clear_notifications(page: Page) -> None:
         time.sleep(0.05)
 
 
+def ran_on(app: ConsoleApp, seconds: float) -> Callable[[], bool]:
+    """A condition: the run has stepped `seconds` of sim time from now on, counted in ticks (a run that reaches
+    its end and starts over meanwhile counts, where its t would go back)."""
+    runtime = app.runtime
+    assert runtime.sim is not None
+    ticks, needed = runtime.status().ticks, round(seconds / runtime.sim.control_dt)
+    return lambda: runtime.status().ticks > ticks + needed
+
+
 def client_of(app: ConsoleApp, page_index: int = -1) -> viser.ClientHandle:
     """The server's handle of a connected tab (by order of connection)."""
     assert app.server is not None

@@ -29,6 +29,7 @@ from .operator import (
     open_tab,
     project,
     pull,
+    ran_on,
     shown_value,
     slider,
     text_box,
@@ -129,12 +130,13 @@ def test_operator_journey(console: ConsoleApp, page: Page, screenshots: Path) ->
     page.get_by_role("button", name="Pause").click()
     wait_for(lambda: runtime.status().paused)
     sees(page, "paused")
-    t_paused = runtime.status().t
+    t_paused, ticks_paused = runtime.status().t, runtime.status().ticks
     passes = runtime.passes
     wait_for(lambda: runtime.passes >= passes + 3)  # the run thread looked at the clock again, and again
-    assert runtime.status().t == t_paused
+    assert runtime.status().t == t_paused and runtime.status().ticks == ticks_paused
+    resumed = ran_on(console, 0.2)  # in ticks: paused near its end, the run reaches it and starts over
     page.get_by_role("button", name="Start").click()
-    wait_for(lambda: runtime.status().t > t_paused + 0.2)
+    wait_for(resumed)
 
     # Switch controller from the page; the operator's τ_m comes along; then back.
     choose(page, "Controller", "pid")
@@ -234,8 +236,8 @@ def test_two_tabs_steer_one_run_and_closing_one_does_not_disturb_it(console: Con
     sees(page, "paused")
     second.close()
     wait_for(lambda: console.server is not None and len(console.server.get_clients()) == tabs_before)
-    t_before = runtime.status().t
+    resumed = ran_on(console, 0.3)
     page.get_by_role("button", name="Start").click()
-    wait_for(lambda: runtime.status().t > t_before + 0.3)
+    wait_for(resumed)
     sees(page, "running at")
     assert not runtime.status().fault

@@ -14,7 +14,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from cdm_console.console.app import ConsoleApp
 
-from .operator import choose, open_tab, type_value, view_when
+from .operator import choose, open_tab, ran_on, type_value, view_when
 from .test_console import sees, wait_for
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
@@ -49,8 +49,7 @@ def test_the_example_controller_and_robot_are_chosen_and_tuned_live(console: Con
     sees(page, "computed_torque · exp1")
     type_value(page, "Natural frequency of the nominal error dynamics [rad/s]", "60")
     wait_for(lambda: console.runtime.sim.controller.kp == pytest.approx(3600.0))  # Kp = wn², at the next tick
-    t = console.runtime.status().t
-    wait_for(lambda: console.runtime.status().t > t + 0.2)  # and the run goes on with it
+    wait_for(ran_on(console, 0.2))  # and the run goes on with it
 
     open_tab(page, "Run")
     choose(page, "Robot", "planar_arm")
