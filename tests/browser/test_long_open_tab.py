@@ -49,9 +49,12 @@ def showing_the_same(tabs: list[Page], app: ConsoleApp) -> bool:
     )
 
 
-def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: ConsoleApp, browser: Browser,
-                                                                    page: Page) -> None:
+def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(
+        console: ConsoleApp, browser: Browser, page: Page, monkeypatch: pytest.MonkeyPatch) -> None:
     runtime = console.runtime
+    resets: list[None] = []  # Reset presses the server handled: at max speed a run also starts over by itself,
+    reset = runtime.reset    # often, so its t going back does not show that a press arrived
+    monkeypatch.setattr(runtime, "reset", lambda: (resets.append(None), reset())[-1])
     console.run_panel.settings.handles["speed"].value = "max"  # as the page's dropdown sends it
     wait_for(lambda: runtime.speed is None)
     assert runtime.loop_at_end  # the console's default: runs start over at their end
@@ -65,9 +68,9 @@ def test_a_tab_open_through_many_runs_shows_what_a_fresh_tab_shows(console: Cons
             actions += 1
         open_tab(page, "Run")
         for _ in range(2):
-            t = runtime.status().t
+            pressed = len(resets)
             page.get_by_role("button", name="Reset").click()
-            wait_for(lambda t=t: runtime.status().t < t, timeout_s=60)
+            wait_for(lambda pressed=pressed: len(resets) > pressed, timeout_s=60)
             wait_for(lambda: runtime.status().t > 0.5, timeout_s=60)
             actions += 1
         robot = "cdsm_3dof" if round_ == 0 else "zylon_6dof"
