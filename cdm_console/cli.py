@@ -272,7 +272,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
     try:
-        for problem in check_plugins():
+        # a headless run loads only its robot's plug-ins (studies start thousands); other commands check them all
+        for problem in check_plugins(args.robot if args.func is cmd_run else None):
             print(f"cdm-console: {problem}", file=sys.stderr)
         note = clean_leftovers()
         if note:

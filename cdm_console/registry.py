@@ -122,8 +122,14 @@ def controller_plugins(robot: str, builtin: Iterable[str]) -> dict[str, Controll
     return accepted
 
 
-def check_plugins() -> list[str]:
-    """Load every plug-in now and return every problem, one line each (also for robots that take no plug-ins)."""
+def check_plugins(robot: str | None = None) -> list[str]:
+    """Load the plug-ins now and return every problem found, one line each: of every plug-in (also for robots
+    that take none), or with `robot` of those a run of that robot loads (its kit, its plug-in controllers)."""
+    if robot is not None:
+        kit = get_kit(robot)
+        if hasattr(kit, "plugin_controllers"):
+            _ = kit.plugin_controllers
+        return plugins.problems()
     names = robot_names()
     for robot, by_name in _plugin_controllers().items():
         if robot not in names:

@@ -8,18 +8,19 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import Any
-
-import pinocchio as pin
+from typing import TYPE_CHECKING, Any
 
 from cdm_console.model.robot_file import RobotFileError
+
+if TYPE_CHECKING:  # imported where a model is built: a run whose identification is stored needs none
+    import pinocchio as pin
 
 #: Largest URDF read (the shipped ones are a few kB; meshes are separate files).
 MAX_URDF_BYTES = 10_000_000
 
 
-def read_urdf_model(urdf_path: Path, robot_file: Path, joints: tuple[str, ...] = (), **options: Any) -> pin.Model:
-    """The Pinocchio model of `urdf_path`, which must hold the named `joints`."""
+def read_urdf_text(urdf_path: Path, robot_file: Path) -> str:
+    """The text of `urdf_path`: a regular UTF-8 file of a sensible size (checked here, not as XML)."""
     where = f"{robot_file}: urdf: {urdf_path.name}"
     if urdf_path.exists() and not urdf_path.is_file():  # a folder, a device or a pipe
         raise RobotFileError(f"{where}: not a regular file")
@@ -35,6 +36,15 @@ def read_urdf_model(urdf_path: Path, robot_file: Path, joints: tuple[str, ...] =
         raise RobotFileError(f"{where}: not UTF-8 text") from None
     except OSError as exc:
         raise RobotFileError(f"{where}: cannot be read ({exc.strerror or exc})") from None
+    return text
+
+
+def read_urdf_model(urdf_path: Path, robot_file: Path, joints: tuple[str, ...] = (), **options: Any) -> pin.Model:
+    """The Pinocchio model of `urdf_path`, which must hold the named `joints`."""
+    import pinocchio as pin
+
+    where = f"{robot_file}: urdf: {urdf_path.name}"
+    text = read_urdf_text(urdf_path, robot_file)
     try:
         root = ET.fromstring(text)
     except ET.ParseError as exc:

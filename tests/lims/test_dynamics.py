@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
+from cdm_console.model.lims.dynamics import ElbowDynamics
 
 from .closed_forms import combined_link, coriolis_times_rate, series_slope
 
@@ -32,7 +32,7 @@ def appendix(link, h: float, theta: float, rate: float) -> tuple[float, float, f
 
 @pytest.mark.parametrize("load_kg", [0.0, 0.7, 1.5])
 def test_pinocchio_matches_appendix(description, load_kg: float) -> None:
-    dynamics = ElbowDynamics(build_model(description, load_kg))
+    dynamics = ElbowDynamics(description, load_kg)
     link = combined_link(description.link, load_kg, description.tip_distance_m)
     for theta, rate in CONFIGURATIONS:
         inertia, coriolis, gravity = appendix(link, description.h_m, theta, rate)
@@ -48,7 +48,7 @@ def test_regressor_times_true_parameters_is_pinocchio(description) -> None:
     from cdm_console.params import ParamSet
 
     knowledge = KIT.knowledge(ParamSet.of(KIT.declared_params("exp1", "proposed")), "none")
-    dynamics = ElbowDynamics(build_model(description, 0.0))
+    dynamics = ElbowDynamics(description, 0.0)
     m, e, jc = description.link.mass_kg, description.link.com_distance_m, description.link.inertia_com_kgm2
     p = (m * e, m, m * e * e + jc)
     rng = np.random.default_rng(3)
@@ -61,8 +61,8 @@ def test_regressor_times_true_parameters_is_pinocchio(description) -> None:
 @pytest.mark.parametrize("load_kg", [0.0, 1.5])
 def test_compiled_series_reproduce_live_pinocchio(description, load_kg: float) -> None:
     """The plant kernel's series (identified from Pinocchio) agree with live Pinocchio to 1e-12."""
-    dynamics = ElbowDynamics(build_model(description, load_kg))
-    series = dynamics.series()
+    dynamics = ElbowDynamics(description, load_kg)
+    series = dynamics.series
     for theta, rate in CONFIGURATIONS:
         inertia, bias = dynamics.terms(theta, rate)
         assert series.inertia(theta) == pytest.approx(inertia, rel=1e-12)
@@ -73,7 +73,7 @@ def test_compiled_series_reproduce_live_pinocchio(description, load_kg: float) -
 
 
 def test_tip_is_244_mm_from_the_rolling_centre(description) -> None:
-    dynamics = ElbowDynamics(build_model(description))
+    dynamics = ElbowDynamics(description)
     for theta in (-0.5, 0.0, 0.9):
         tip, _ = dynamics.tip_kinematics(theta)
         angle = -math.pi / 4 + theta / 2  # the rolling centre's direction about +y

@@ -13,7 +13,7 @@ from cdm_console.claims.cli import check_robot
 from cdm_console.claims.evaluate import ClaimResult, needed_runs, run_of
 from cdm_console.claims.readme import stale
 from cdm_console.kits.lims_elbow import KIT
-from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
+from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.sim.runner import run_to_end
 from cdm_console.tables import run_job, table_jobs
 
@@ -111,7 +111,7 @@ def test_exp3_static_tension_is_the_papers_minimum_to_within_the_steps_excursion
     rec, d = sim.record(), KIT.description
     before = (rec["t"] > 0.5) & (rec["t"] < 1.0)
     slack_side = np.minimum(rec["measurement.f1"], rec["measurement.f2"])
-    _, g = ElbowDynamics(build_model(d, sim.params["load_kg"])).terms(float(rec["truth.theta"][before].mean()), 0.0)
+    _, g = ElbowDynamics(d, sim.params["load_kg"]).terms(float(rec["truth.theta"][before].mean()), 0.0)
     static = d.pretension_n - abs(g) / (2.0 * d.n_segments * d.d_m)  # static equilibrium: cable torque = g
     assert slack_side[before] == pytest.approx(static, abs=0.05)
     assert static == pytest.approx(11.3, abs=0.1)

@@ -8,7 +8,7 @@ import pytest
 
 from cdm_console.model.lims.cables import FkinModel, HookeCables
 from cdm_console.model.lims.drive import HOLD
-from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
+from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.sim.lims.plant import LimsPlant, PlantConfig, PlantState
 
 from .conftest import run
@@ -20,7 +20,7 @@ def _free_plant(description, theta0: float, substeps: int = 1) -> LimsPlant:
     fkin = FkinModel(d.n_segments, d.d_m, d.rho_m, scale=0.002, offset_m=5e-5, ripple_m=2e-5)
     config = PlantConfig(fkin, HookeCables(d.stiffness_n_per_m, d.pretension_n), d.rho_m, d.drum_inertia_kgm2,
                          damping_nms=0.0, plant_steps_per_drive=substeps, motor_held=True)
-    dynamics = ElbowDynamics(build_model(d, 0.0))
+    dynamics = ElbowDynamics(d, 0.0)
     g0 = dynamics.gravity(0.0)
     q_eq = fkin.fkin(0.0) + g0 / (d.rho_m * fkin.dfkin(0.0)) / (2 * d.stiffness_n_per_m) / d.rho_m
     return LimsPlant(config, dynamics, PlantState(theta0, 0.0, q_eq, 0.0))

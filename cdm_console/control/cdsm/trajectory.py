@@ -127,9 +127,17 @@ class JointReference:
 
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q_d, q_d_dot, q_d_ddot) at time t."""
-        pose, vel, acc = self.path.pose(t)
-        q = self.arm.inverse(pose)
-        jac = self.arm.tip_jacobian(q)
-        qd = np.linalg.solve(jac, vel)
-        qdd = np.linalg.solve(jac, acc - self.arm.tip_jacobian_dot(q, qd) @ qd)
+        q, qd, qdd = self.table(np.array([t]))
+        return q[0], qd[0], qdd[0]
+
+    def table(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(q_d, q_d_dot, q_d_ddot) at each of `times`, (n, 3) each: the two velocity solves run stacked (the
+        same LAPACK call per time as one solve each)."""
+        poses = [self.path.pose(t) for t in times]
+        q = np.array([self.arm.inverse(pose) for pose, _, _ in poses])
+        jac = np.array([self.arm.tip_jacobian(row) for row in q])
+        qd = np.linalg.solve(jac, np.array([vel for _, vel, _ in poses])[..., None])[..., 0]
+        rhs = np.array([acc - self.arm.tip_jacobian_dot(qk, qdk) @ qdk
+                        for (_, _, acc), qk, qdk in zip(poses, q, qd, strict=True)])
+        qdd = np.linalg.solve(jac, rhs[..., None])[..., 0]
         return q, qd, qdd

@@ -3,19 +3,26 @@
 The plant integrates the rigid-body terms identified from this model's rnea and checked against
 its aba (model/planar_rigid_body.py); the controllers never see it (they use the paper's regressor with their
 own estimate of pi). The URDF is generated from the
-robot file (urdf.py); `build_model` refuses one whose links disagree with the file.
+robot file (urdf.py); `build_model` refuses one whose links disagree with the file. What the plant
+takes from the model is stored once per URDF and links (`identified_arm`, model/identified_store.py).
 """
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
 from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, N_PARAMS
 from cdm_console.model.cdsm.urdf import JOINT_NAMES
+from cdm_console.model.identified_store import identified
+from cdm_console.model.planar_rigid_body import identify
 from cdm_console.model.robot_file import RobotFileError
-from cdm_console.model.urdf_file import read_urdf_model
+from cdm_console.model.urdf_file import read_urdf_model, read_urdf_text
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 URDF_TOLERANCE = 1e-5
 """Relative agreement required between URDF and robot file (the URDF keeps 6 significant digits)."""
@@ -27,6 +34,21 @@ def build_model(desc: CdsmDescription) -> pin.Model:
     model.gravity.linear = np.array([0.0, 0.0, -GRAVITY_M_S2])
     _check_urdf_matches(desc, model)
     return model
+
+
+def identified_arm(desc: CdsmDescription) -> tuple[np.ndarray, np.ndarray]:
+    """(the planar chain's identified pi, `link_parameters` without friction) of `build_model(desc)`, loaded when
+    stored for this URDF and these links."""
+    lengths = np.array(desc.arm.lengths_m)
+
+    def from_pinocchio() -> dict[str, np.ndarray]:
+        model = build_model(desc)
+        return {"rigid_body": identify(model, lengths, GRAVITY_M_S2),
+                "links": link_parameters(model, desc.arm.lengths_m, 0.0)}
+
+    inputs = (read_urdf_text(desc.urdf_path, desc.file), desc.paper_pi(0.0), lengths, GRAVITY_M_S2)
+    arrays = identified("cdsm-arm", inputs, from_pinocchio)
+    return arrays["rigid_body"], arrays["links"]
 
 
 def link_parameters(model: pin.Model, lengths_m: tuple[float, ...], friction: float) -> np.ndarray:

@@ -23,45 +23,45 @@ class ArmGeometry:
 
     def joint_positions(self, q: np.ndarray) -> np.ndarray:
         """(4, 2) positions of joints 1, 2, 3 and the plug tip, world frame."""
-        points = np.empty((4, 2))
-        x = y = 0.0
-        s = 0.0
-        points[0] = (x, y)
+        return np.array(self._points(q))
+
+    def _points(self, q: np.ndarray) -> list[tuple[float, float]]:
+        """`joint_positions` as Python floats, for the loops below (numpy scalars are slow one by one)."""
+        points = [(0.0, 0.0)]
+        x = y = s = 0.0
         for k in range(3):
             s += q[k]
             x += self.lengths_m[k] * math.cos(s)
             y += self.lengths_m[k] * math.sin(s)
-            points[k + 1] = (x, y)
+            points.append((x, y))
         return points
 
     def tip_pose(self, q: np.ndarray) -> np.ndarray:
         """(x, y, phi): plug tip position and the plug-axis angle from the horizontal."""
-        tip = self.joint_positions(q)[3]
+        tip = self._points(q)[3]
         return np.array([tip[0], tip[1], q[0] + q[1] + q[2]])
 
     def tip_jacobian(self, q: np.ndarray) -> np.ndarray:
-        """(3, 3) d(x, y, phi)/dq."""
-        points = self.joint_positions(q)
-        jac = np.empty((3, 3))
-        for i in range(3):
-            dx, dy = points[3] - points[i]
-            jac[:, i] = (-dy, dx, 1.0)
-        return jac
+        """(3, 3) d(x, y, phi)/dq: column i is (z x (tip - p_i), 1)."""
+        points = self._points(q)
+        (tx, ty), joints = points[3], points[:3]
+        return np.array([[-(ty - y) for _, y in joints], [tx - x for x, _ in joints], [1.0, 1.0, 1.0]])
 
     def tip_jacobian_dot(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """(3, 3) time derivative of `tip_jacobian` along the joint velocity `qd`."""
-        points = self.joint_positions(q)
+        points = self._points(q)
+        rates = [float(v) for v in qd]
         # velocity of every joint point: v_j = sum_{i<j} z x (p_j - p_i) qd_i
-        velocities = np.zeros((4, 2))
-        for j in range(4):
+        velocities = []
+        for j, (xj, yj) in enumerate(points):
+            vx = vy = 0.0
             for i in range(min(j, 3)):
-                dx, dy = points[j] - points[i]
-                velocities[j] += (-dy * qd[i], dx * qd[i])
-        jac_dot = np.zeros((3, 3))
-        for i in range(3):
-            dvx, dvy = velocities[3] - velocities[i]
-            jac_dot[:, i] = (-dvy, dvx, 0.0)
-        return jac_dot
+                xi, yi = points[i]
+                vx += -(yj - yi) * rates[i]
+                vy += (xj - xi) * rates[i]
+            velocities.append((vx, vy))
+        (tvx, tvy), joints = velocities[3], velocities[:3]
+        return np.array([[-(tvy - vy) for _, vy in joints], [tvx - vx for vx, _ in joints], [0.0, 0.0, 0.0]])
 
     def inverse(self, pose: np.ndarray) -> np.ndarray:
         """Joint angles placing the plug tip at (x, y) with axis angle phi; ValueError if unreachable."""

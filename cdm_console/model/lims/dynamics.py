@@ -8,20 +8,30 @@ onto the single joint angle theta with the constant coupling G = [1/2, 1/2]^T:
 
 Sign convention: theta > 0 lowers the forearm; g(theta) = dV/dtheta, so the equation of motion
 is J th'' + B0 th' + h = tau (the Appendix's form, eq. 3).
+
+The plant integrates the series identified from this model (`ElbowDynamics.series`), which are
+stored once per URDF, link and load (model/identified_store.py): a run of an unchanged model loads
+them and builds the Pinocchio model only for what needs it live (energy, the console's view, the
+scripted hand, the stick).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
 
+from cdm_console.model.identified_store import identified
 from cdm_console.model.lims.description import LimsDescription
 from cdm_console.model.lims.trig_series import SeriesError, TrigSeries, identify
 from cdm_console.model.robot_file import RobotFileError
-from cdm_console.model.urdf_file import read_urdf_model
+from cdm_console.model.urdf_file import read_urdf_model, read_urdf_text
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 FOREARM_JOINT = "elbow_2"
 TIP_FRAME = "tip"
@@ -30,6 +40,8 @@ URDF_JOINTS = ("elbow_1", "elbow_2")
 
 def build_model(description: LimsDescription, load_kg: float = 0.0) -> pin.Model:
     """The 2-joint Pinocchio model from the URDF, with a point load at the tip when `load_kg` > 0."""
+    import pinocchio as pin
+
     model = read_urdf_model(description.urdf_path, description.path, URDF_JOINTS, mimic=False)
     forearm = model.getJointId(FOREARM_JOINT)
     joint_distance_m = float(np.linalg.norm(model.jointPlacements[forearm].translation))
@@ -68,25 +80,48 @@ class ElbowSeries:
     tip_z: TrigSeries
 
 
+SERIES_NAMES = ("inertia", "gravity", "coriolis", "tip_x", "tip_z")
+
+
 @dataclass
 class ElbowDynamics:
-    """Projected 1-DOF dynamics J(theta), h(theta, dtheta), tip kinematics, energy."""
+    """Projected 1-DOF dynamics J(theta), h(theta, dtheta), tip kinematics, energy of the elbow carrying
+    `load_kg` at its tip; the Pinocchio model is built on first use."""
 
-    model: pin.Model
+    description: LimsDescription
+    load_kg: float = 0.0
 
     def __post_init__(self) -> None:
-        self.data = self.model.createData()
         self._q = np.zeros(2)
         self._v = np.zeros(2)
-        self._tip = self.model.getFrameId(TIP_FRAME)
-        self.terms_fast = self._make_terms()
+
+    @cached_property
+    def model(self) -> pin.Model:
+        """The Pinocchio model (`build_model`), checked against the robot file when built."""
+        return build_model(self.description, self.load_kg)
+
+    @cached_property
+    def data(self) -> pin.Data:
+        """The model's workspace, reused by every call."""
+        return self.model.createData()
+
+    @cached_property
+    def tip_frame(self) -> int:
+        """The model's index of the tip frame."""
+        return self.model.getFrameId(TIP_FRAME)
+
+    @cached_property
+    def terms_fast(self) -> Callable[[float, float], tuple[float, float]]:
+        """`terms` as a closure over Pinocchio's model and data: the identification calls it thousands of times."""
+        return self._make_terms()
 
     def terms(self, theta: float, dtheta: float) -> tuple[float, float]:
         """(J(theta), h(theta, dtheta)) with h = C(theta, dtheta) dtheta + g(theta)."""
         return self.terms_fast(theta, dtheta)
 
     def _make_terms(self) -> Callable[[float, float], tuple[float, float]]:
-        """`terms` as a closure over Pinocchio's model and data: the plant calls it 40 000 times per second."""
+        import pinocchio as pin
+
         model, data, q, v = self.model, self.data, self._q, self._v
         crba, nle = pin.crba, pin.nonLinearEffects
 
@@ -106,21 +141,53 @@ class ElbowDynamics:
 
     def tip_kinematics(self, theta: float) -> tuple[np.ndarray, np.ndarray]:
         """Tip position (world, m) and d(position)/d(theta) (m/rad), both 3-vectors."""
-        q, data = self._q, self.data
+        import pinocchio as pin
+
+        q, data, tip = self._q, self.data, self.tip_frame
         q[0] = q[1] = 0.5 * theta
         pin.computeJointJacobians(self.model, data, q)
         pin.updateFramePlacements(self.model, data)
-        jac = pin.getFrameJacobian(self.model, data, self._tip, pin.LOCAL_WORLD_ALIGNED)
-        return data.oMf[self._tip].translation.copy(), 0.5 * (jac[:3, 0] + jac[:3, 1])
+        jac = pin.getFrameJacobian(self.model, data, tip, pin.LOCAL_WORLD_ALIGNED)
+        return data.oMf[tip].translation.copy(), 0.5 * (jac[:3, 0] + jac[:3, 1])
+
+    def forearm_point(self, theta: float, local: np.ndarray) -> np.ndarray:
+        """World position (m) of the point `local` (m) of the forearm's joint frame."""
+        import pinocchio as pin
+
+        model, data = self.model, self.data
+        pin.forwardKinematics(model, data, np.array([0.5 * theta, 0.5 * theta]))
+        return data.oMi[model.getJointId(FOREARM_JOINT)].act(local)
 
     def potential_energy(self, theta: float) -> float:
         """Gravitational potential energy V(theta) (J), Pinocchio's datum."""
+        import pinocchio as pin
+
         q = self._q
         q[0] = q[1] = 0.5 * theta
         return float(pin.computePotentialEnergy(self.model, self.data, q))
 
+    @cached_property
+    def _model_inputs(self) -> tuple[str | float, ...]:
+        """Everything `build_model` reads: the URDF, the link it is checked against and the load."""
+        d = self.description
+        return read_urdf_text(d.urdf_path, d.path), d.h_m, d.tip_distance_m, *astuple(d.link), self.load_kg
+
+    @cached_property
     def series(self) -> ElbowSeries:
-        """J, g, c and the tip position as trigonometric series identified from this Pinocchio model."""
+        """J, g, c and the tip position as trigonometric series identified from the Pinocchio model, loaded
+        when stored for this URDF, link and load."""
+        arrays = identified("lims-elbow", self._model_inputs, self._identify_series)
+        return ElbowSeries(*(TrigSeries(arrays[f"{name}.a"], arrays[f"{name}.b"]) for name in SERIES_NAMES))
+
+    def stored_gravity(self, theta: float) -> float:
+        """`gravity(theta)` from live Pinocchio, stored like the series: where a run starts at rest. (The
+        series' g is an ulp away, and a closed loop with quantised sensors makes an ulp visible.)"""
+        arrays = identified("lims-elbow-gravity", (*self._model_inputs, theta),
+                            lambda: {"g": np.array([self.gravity(theta)])})
+        return float(arrays["g"][0])
+
+    def _identify_series(self) -> dict[str, np.ndarray]:
+        """The series from live Pinocchio (each checked against it off the sampling grid), as named arrays."""
         inertia = identify(lambda th: self.terms(th, 0.0)[0], "J(theta)")
         gravity = identify(self.gravity, "g(theta)")
         coriolis = identify(lambda th: self.terms(th, 1.0)[1] - self.gravity(th), "c(theta)")
@@ -130,7 +197,8 @@ class ElbowDynamics:
                 raise SeriesError("h(theta, dtheta) - g(theta) is not quadratic in dtheta")
         tip_x = identify(lambda th: float(self.tip_kinematics(th)[0][0]), "tip x(theta)")
         tip_z = identify(lambda th: float(self.tip_kinematics(th)[0][2]), "tip z(theta)")
-        return ElbowSeries(inertia, gravity, coriolis, tip_x, tip_z)
+        series = dict(zip(SERIES_NAMES, (inertia, gravity, coriolis, tip_x, tip_z), strict=True))
+        return {f"{name}.{part}": getattr(fit, part) for name, fit in series.items() for part in ("a", "b")}
 
     def urdf_joint_angles(self, theta: float) -> dict[str, float]:
         """URDF joint name -> angle for rendering (each elbow joint turns theta/2)."""

@@ -5,8 +5,9 @@ rates. Each cable is inextensible along its route and elastic at its input side 
 cell lumped): input tension tau0 = max(0, k*delta + c*delta_dot), delta = l(q) + x - l_free.
 Segment tensions follow by capstan friction (routing.py), the generalised joint force is
 J tau0 + external - F q_dot, and the joint accelerations are those of the model built from the URDF
-with Pinocchio: its rigid-body terms are identified from Pinocchio's rnea when the plant is built and
-checked there against its crba and aba (model/planar_rigid_body.py), then evaluated compiled at every
+with Pinocchio: its rigid-body terms are identified from Pinocchio's rnea and checked there against
+its crba and aba (model/planar_rigid_body.py) the first time a plant is built from this URDF and
+these links, and stored (model/identified_store.py); they are evaluated compiled at every
 plant step (the plant's pi is the truth; the controllers keep their own estimate). Each slider
 obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot + C_T x_dot), read
 with x positive where the cable is reeled in (the paper's minus sign is its direction
@@ -17,16 +18,19 @@ steps of a tick run in one compiled call (plant_kernel.py).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
 
 from cdm_console.model.cdsm.description import CdsmDescription
-from cdm_console.model.cdsm.dynamics import build_model, link_parameters
+from cdm_console.model.cdsm.dynamics import build_model, identified_arm
 from cdm_console.model.cdsm.regressor import GRAVITY_M_S2
 from cdm_console.model.cdsm.routing import CableRouting, CableState
-from cdm_console.model.planar_rigid_body import identify
 from cdm_console.sim.cdsm.plant_kernel import advance
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 
 @dataclass
@@ -46,11 +50,9 @@ class CdsmPlant:
                  cable_stiffness: float, plant_step_s: float) -> None:
         self.desc = desc
         self.routing = routing
-        self.model = build_model(desc)
-        self.data = self.model.createData()
         self.friction = joint_friction
         self.lengths = np.array(desc.arm.lengths_m)
-        self.rigid_body = identify(self.model, self.lengths, GRAVITY_M_S2)
+        self.rigid_body, self._links = identified_arm(desc)
         self.k = cable_stiffness
         self.c = desc.cable_damping
         self.dt = plant_step_s
@@ -64,13 +66,27 @@ class CdsmPlant:
         self.cables: CableState = routing.evaluate(np.zeros(3), np.zeros(3), desc.arm.lengths_m)
         self.external_torque = np.zeros(3)
 
+    @cached_property
+    def model(self) -> pin.Model:
+        """The Pinocchio model the plant's rigid-body terms were identified from (built on first use)."""
+        return build_model(self.desc)
+
+    @cached_property
+    def data(self) -> pin.Data:
+        """The model's workspace."""
+        return self.model.createData()
+
     @property
     def pi(self) -> np.ndarray:
-        """The true dynamic parameters pi (A5), read from the plant's Pinocchio model and friction."""
-        return link_parameters(self.model, self.desc.arm.lengths_m, self.friction)
+        """The true dynamic parameters pi (A5), read from the plant's Pinocchio model, and its friction."""
+        pi = self._links.copy()
+        pi[12] = self.friction
+        return pi
 
     def gravity(self, q: np.ndarray) -> np.ndarray:
         """g(q), the joint torques that hold the arm against gravity (Pinocchio)."""
+        import pinocchio as pin
+
         return pin.computeGeneralizedGravity(self.model, self.data, np.asarray(q, dtype=float)).copy()
 
     def reset(self, q: np.ndarray, tensions: np.ndarray) -> None:

@@ -89,7 +89,7 @@ class CdsmSimulation:
         # the path is fixed for a run (its parameters apply at reset), so sample it once per tick
         reference = JointReference(self.path, desc.arm)
         ticks = np.arange(round(self.duration_s / self.control_dt) + 2) * self.control_dt
-        self._ref_table = [Reference(*reference.at(t)) for t in ticks]
+        self._ref_table = [Reference(*row) for row in zip(*reference.table(ticks), strict=True)]
         self._ref_tips = [desc.arm.tip_pose(ref.q) for ref in self._ref_table]
         self._ref_arrays: tuple[np.ndarray, ...] | None = None
         model = replace(desc.routing, mu=p["capstan_mu"])

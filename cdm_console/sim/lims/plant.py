@@ -110,7 +110,7 @@ class LimsPlant:
     def constants(self) -> tuple[np.ndarray, np.ndarray]:
         """Packed config and series, rebuilt only when the config or the dynamics object changed."""
         if self._packed is None or self._packed[0] is not self.config or self._packed[1] is not self.dynamics:
-            series = self.dynamics.series()
+            series = self.dynamics.series
             packed_series = kernel.pack_series(series.inertia, series.gravity, series.coriolis,
                                                series.tip_x, series.tip_z)
             self._packed = (self.config, self.dynamics, self.config.packed(), packed_series)

@@ -21,7 +21,7 @@ from cdm_console.control.trajectories import Trajectory
 from cdm_console.model.lims.cables import FkinModel, HookeCables
 from cdm_console.model.lims.description import LimsDescription
 from cdm_console.model.lims.drive import DriveCommand
-from cdm_console.model.lims.dynamics import ElbowDynamics, build_model
+from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, encoder_step, quantise
 from cdm_console.params import ParamSet
 from cdm_console.sim.lims import kernel
@@ -103,7 +103,7 @@ class LimsSimulation:
         self.health = Health()
         self.trajectory = Trajectory(p)
         self._console_hand: np.ndarray | None = None
-        self.dynamics = ElbowDynamics(build_model(d, p["load_kg"]))
+        self.dynamics = ElbowDynamics(d, p["load_kg"])
         self.view.dynamics = self.dynamics
         config = self._plant_config()
         theta0 = self.trajectory(0.0).theta
@@ -234,7 +234,7 @@ class LimsSimulation:
             plant_changed |= group in ("plant truth", "non-idealities", "disturbance", "load")
             controller_changed |= name not in self._rig_names and group != "trajectory"
         if load_changed:
-            self.dynamics = ElbowDynamics(build_model(self.description, self.params["load_kg"]))
+            self.dynamics = ElbowDynamics(self.description, self.params["load_kg"])
             self.plant.dynamics = self.view.dynamics = self.dynamics
         if plant_changed:
             self._reconfigure_plant()
@@ -335,7 +335,7 @@ def true_fkin(params: ParamSet, description: LimsDescription) -> FkinModel:
 
 def _static_motor_angle(config: PlantConfig, dynamics: ElbowDynamics, theta: float) -> float:
     """Motor angle at which the taut cables hold the link still against gravity at theta."""
-    torque = dynamics.gravity(theta)
+    torque = dynamics.stored_gravity(theta)
     tension_difference = torque / (config.rho_m * config.fkin.dfkin(theta))
     deformation = tension_difference / (2.0 * config.cables.stiffness_n_per_m)
     return config.fkin.fkin(theta) + deformation / config.rho_m

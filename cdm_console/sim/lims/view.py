@@ -6,10 +6,9 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
 
 from cdm_console.model.lims.description import LimsDescription
-from cdm_console.model.lims.dynamics import FOREARM_JOINT, ElbowDynamics
+from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.sim.simulation import CableView, GaugeView, ObstacleView, PlotSpec, Snapshot
 
 if TYPE_CHECKING:
@@ -30,9 +29,7 @@ class LimsView:
 
     def _forearm_point(self, theta: float, x: float, z: float) -> np.ndarray:
         assert self.dynamics is not None
-        model, data = self.dynamics.model, self.dynamics.data
-        pin.forwardKinematics(model, data, np.array([0.5 * theta, 0.5 * theta]))
-        return data.oMi[model.getJointId(FOREARM_JOINT)].act(np.array([x, 0.0, z]))
+        return self.dynamics.forearm_point(theta, np.array([x, 0.0, z]))
 
     def cable_polylines(self, theta: float) -> tuple[np.ndarray, np.ndarray]:
         """World polylines of cable 1 and cable 2: drum -> fixed pulley -> movable pulley."""
