@@ -79,6 +79,21 @@ def test_each_broken_plugin_is_one_line_and_the_run_goes_on(plugin_env: dict[str
     assert len(done.stderr.strip().splitlines()) == len(EXPECTED)
 
 
+@pytest.mark.parametrize(("robot", "reported"), [("lims_elbow", {"pid", "too_stiff"}), ("cdsm_3dof", set())])
+def test_a_headless_run_reports_the_plugins_its_robot_loads(plugin_env: dict[str, str], robot: str,
+                                                            reported: set[str]) -> None:
+    """`run` loads only its robot's plug-ins (a study starts thousands of runs); `params` above checks them all."""
+    done = subprocess.run([sys.executable, "-m", "cdm_console.cli", "run", "--robot", robot, "--json",
+                           "--set", "arc_duration=1" if robot == "cdsm_3dof" else "ramp_time_s=1"],
+                          capture_output=True, text=True, env=plugin_env, timeout=300)
+    assert done.returncode == 0, done.stderr
+    found = _problem_lines(done.stderr)
+    assert found.keys() == reported, done.stderr
+    for name in reported:
+        assert EXPECTED[name] in found[name]
+    assert "Traceback" not in done.stderr
+
+
 def test_a_broken_robot_asked_for_by_name_is_refused_in_one_line(plugin_env: dict[str, str]) -> None:
     done = subprocess.run([sys.executable, "-m", "cdm_console.cli", "run", "--robot", "ghost_robot"],
                           capture_output=True, text=True, env=plugin_env, timeout=120)

@@ -2,7 +2,7 @@
 without importing Pinocchio.
 
 An entry is named by a digest of everything its identification reads: the caller's inputs (the URDF
-text and the robot-file values it is checked against), the source of `cdm_console.model` and the
+text and the robot-file values it is checked against), the source it runs (`SOURCES`) and the
 installed Pinocchio. A new digest identifies from live Pinocchio, which checks the result there as
 before, and stores the arrays; the same digest loads them bit for bit. An identification that fails
 its check stores nothing, so a refused model is refused again on every run.
@@ -25,7 +25,9 @@ import numpy as np
 import platformdirs
 
 CACHE_ENV = "CDM_CONSOLE_CACHE"
-MODEL_DIR = Path(__file__).resolve().parent
+PACKAGE_DIR = Path(__file__).resolve().parent.parent
+#: The source an identification runs: the model package and what it imports from the rest of the package.
+SOURCES = ("model", "jit.py", "params.py", "resources.py", "sim/small_linalg.py")
 
 Input = str | float | int | np.ndarray
 
@@ -46,10 +48,19 @@ def _pinocchio_stamp() -> str:
     return f"{origin}:{stat.st_size}:{stat.st_mtime_ns}"
 
 
+def _source_files() -> list[Path]:
+    """Every file of `SOURCES`, in a fixed order."""
+    found = []
+    for name in SOURCES:
+        path = PACKAGE_DIR / name
+        found += sorted(path.rglob("*.py")) if path.is_dir() else [path]
+    return found
+
+
 def digest(kind: str, inputs: Iterable[Input]) -> str:
     """The entry name of `kind` identified from `inputs` by this source tree and this Pinocchio."""
     h = hashlib.sha256(f"{kind}\0{_pinocchio_stamp()}\0".encode())
-    for source in sorted(MODEL_DIR.rglob("*.py")):
+    for source in _source_files():
         h.update(source.read_bytes())
     for value in inputs:
         if isinstance(value, np.ndarray):
