@@ -19,6 +19,7 @@ import os
 import tempfile
 import zipfile
 from collections.abc import Callable, Iterable
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -57,11 +58,18 @@ def _source_files() -> list[Path]:
     return found
 
 
-def digest(kind: str, inputs: Iterable[Input]) -> str:
-    """The entry name of `kind` identified from `inputs` by this source tree and this Pinocchio."""
-    h = hashlib.sha256(f"{kind}\0{_pinocchio_stamp()}\0".encode())
+@cache
+def _code_stamp() -> bytes:
+    """A digest of the identifying source and of the installed Pinocchio (read once per process)."""
+    h = hashlib.sha256(_pinocchio_stamp().encode())
     for source in _source_files():
         h.update(source.read_bytes())
+    return h.digest()
+
+
+def _entry_name(kind: str, inputs: Iterable[Input]) -> str:
+    """The entry name of `kind` identified from `inputs` by this source tree and this Pinocchio."""
+    h = hashlib.sha256(f"{kind}\0".encode() + _code_stamp())
     for value in inputs:
         if isinstance(value, np.ndarray):
             array = np.ascontiguousarray(value, dtype=float)
@@ -74,7 +82,7 @@ def digest(kind: str, inputs: Iterable[Input]) -> str:
 def identified(kind: str, inputs: Iterable[Input],
                identify: Callable[[], dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
     """The arrays `identify()` returns for these inputs: loaded when stored, else identified and stored."""
-    path = store_dir() / f"{digest(kind, inputs)}.npz"
+    path = store_dir() / f"{_entry_name(kind, inputs)}.npz"
     try:
         with np.load(path, allow_pickle=False) as entry:
             return {name: entry[name] for name in entry.files}

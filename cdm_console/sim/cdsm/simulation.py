@@ -321,15 +321,16 @@ class CdsmSimulation:
 
     def plot_specs(self) -> tuple[PlotSpec, ...]:
         specs = [
-            PlotSpec("joint errors", ("q_err1_deg", "q_err2_deg", "q_err3_deg"), "deg"),
+            PlotSpec("joint errors q̃ = q − q_d", ("q_err1_deg", "q_err2_deg", "q_err3_deg"), "deg",
+                     ("q̃₁", "q̃₂", "q̃₃")),
             PlotSpec("input tensions", (*(f"tension{i}_n" for i in range(1, 7)), "T_min_n", "T_max_n"), "N",
-                     dashed=("T_min_n", "T_max_n")),
-            PlotSpec("end-effector path error", ("path_err_mm",), "mm"),
+                     (*(f"T{i}" for i in range(1, 7)), "T_min", "T_max"), dashed=("T_min_n", "T_max_n")),
+            PlotSpec("end-effector path error", ("path_err_mm",), "mm", ("path error",)),
         ]
         if self.controller_name != "pid":
-            specs.append(PlotSpec("parameter error |pi_tilde|", ("param_err_norm",), "-"))
+            specs.append(PlotSpec("parameter error ‖π̃‖", ("param_err_norm",), "-", ("‖π̃‖",)))
         if self.controller_name == "theorem2":
-            specs.append(PlotSpec("uncertainty bound estimate", ("varsigma_hat",), "N·m"))
+            specs.append(PlotSpec("uncertainty bound estimate ς̂", ("varsigma_hat",), "N·m", ("ς̂",)))
         return tuple(specs)
 
     def drag(self, target_world_m: np.ndarray | None) -> None:
