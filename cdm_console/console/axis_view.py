@@ -58,8 +58,10 @@ def view_for(values: np.ndarray, current: AxisView) -> AxisView:
     if span <= FLAT * level or span == 0.0:
         return _flat(current, low)
     current = AxisView(current.exponent, current.offset)  # auto range again
-    if _fits(current, low, high) or _fits(AxisView(), low, high):
-        return current if _fits(current, low, high) else AxisView()
+    if _fits(current, low, high):
+        return current
+    if _fits(AxisView(), low, high):  # the values as they are
+        return AxisView()
     exponent = 3 * math.floor(math.log10(span) / 3)  # engineering steps: the shown span lies in [1, 1000)
     centre = 0.5 * (low + high)
     offset = 0.0
