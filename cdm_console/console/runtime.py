@@ -4,10 +4,10 @@
 callbacks, from the render loop — holds `Runtime.lock`. The sim thread steps control ticks in
 short batches so a GUI callback never waits more than a few milliseconds for the lock: up to the
 next plot sample in one `step_many` call where the simulation offers one (compiled for the LIMS
-built-in controllers), tick by tick while the operator's hand moves the tip; it sleeps until the
-next sample is due. A step
-that raises, a simulation that reports divergence, or a signal that turns non-finite pauses
-the run and records why: the server keeps serving.
+and CDSM built-in controllers), tick by tick while the operator's hand moves the tip; between
+batches it sleeps until the next samples are due (at most `pace_period_s`). A step that raises,
+a simulation that reports divergence, or a signal that turns non-finite pauses the run and
+records why: the server keeps serving.
 """
 
 from __future__ import annotations
