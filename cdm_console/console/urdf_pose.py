@@ -39,6 +39,8 @@ class _Joint:
         self.rotation: Quaternion = tuple(float(v) for v in tf.SO3.from_matrix(origin[:3, :3]).wxyz)  # type: ignore[assignment]
         self.rotation_matrix = origin[:3, :3]
         self.translation = origin[:3, 3] * scale
+        self.position: Vector = tuple(float(v) for v in self.translation)  # type: ignore[assignment]
+        """The frame's position where its joint does not move it (all but a prismatic joint)."""
         self.scale = scale
         self.kind = joint.type if joint.type in ("revolute", "continuous", "prismatic") else "fixed"
         axis = np.asarray(joint.axis if joint.axis is not None else (1.0, 0.0, 0.0), dtype=float)
@@ -54,14 +56,14 @@ class _Joint:
     def pose(self, cfg: Sequence[float]) -> tuple[Quaternion, Vector]:
         """(wxyz, position) of the frame relative to its parent at configuration `cfg`."""
         q = (cfg[self.index] if self.index is not None else 0.0) * self.multiplier + self.offset
-        position = self.translation
         if self.kind == "prismatic":
             position = self.translation + self.rotation_matrix @ (q * self.axis) * self.scale
-        if self.kind in ("revolute", "continuous"):
-            s = math.sin(0.5 * q)
-            motion = (math.cos(0.5 * q), s * self.axis[0], s * self.axis[1], s * self.axis[2])
-            return _product(self.rotation, motion), tuple(float(v) for v in position)  # type: ignore[return-value]
-        return self.rotation, tuple(float(v) for v in position)  # type: ignore[return-value]
+            return self.rotation, tuple(float(v) for v in position)  # type: ignore[return-value]
+        if self.kind == "fixed":
+            return self.rotation, self.position
+        s = math.sin(0.5 * q)
+        motion = (math.cos(0.5 * q), s * self.axis[0], s * self.axis[1], s * self.axis[2])
+        return _product(self.rotation, motion), self.position
 
 
 class UrdfPose:
