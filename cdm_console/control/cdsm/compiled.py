@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from cdm_console.control.cdsm.distribution import TensionDistributor
-from cdm_console.control.cdsm.distribution_kernel import solve_distribution
+from cdm_console.control.cdsm.distribution_kernel import clip, solve_distribution
 from cdm_console.control.cdsm.high_level import AdaptiveRobust, Pid
 from cdm_console.control.cdsm.numpy_blas import dot, matvec, matvec_transposed
 from cdm_console.control.cdsm.tension_control import TensionController
@@ -81,7 +81,7 @@ def adaptive_mu(fns, law, lengths, high, pi_low, pi_high, q, qd, ref_q, ref_qd, 
             high[H_PI + i] = pi_hat[i] + dt * kpi_inv * gradient[i]
         else:
             value = pi_hat[i] + dt * (kpi_inv * (gradient[i] - law[L_BETA0] * pi_hat[i]))
-            high[H_PI + i] = value if value != value else min(max(value, pi_low[i]), pi_high[i])
+            high[H_PI + i] = clip(value, pi_low[i], pi_high[i])
     if law[L_KIND] == THEOREM2:
         vs_rate = (norm - law[L_BETA] * high[H_VS]) / law[L_LAMBDA_S]
         value = high[H_VS] + dt * vs_rate

@@ -135,7 +135,7 @@ def enumerate_active_sets(a, b, sets, sizes):  # pragma: no cover - compiled
 
 
 @register_jitable
-def _clip(value, low, high):  # pragma: no cover - compiled
+def clip(value, low, high):  # pragma: no cover - compiled
     """np.clip of one value (NaN stays NaN)."""
     if value != value:
         return value
@@ -202,5 +202,5 @@ def solve_distribution(fns, lwork, jac, wrench, t_min, t_max, sets, sizes, last,
     spread = np.empty(m)
     matvec_transposed(fns, vt[n:], lam, spread)
     for i in range(m):
-        tensions[i] = _clip(pinv_part[i] + spread[i], t_min, t_max)
+        tensions[i] = clip(pinv_part[i] + spread[i], t_min, t_max)
     return feasible, last, True
