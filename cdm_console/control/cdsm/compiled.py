@@ -153,17 +153,18 @@ def controller_tick(fns, lwork, law, lengths, high, pi_low, pi_high, low, low_st
 def pack(high: object, low: object, distributor: object) -> tuple[np.ndarray, ...] | None:
     """(law, high state, pi_low, pi_high, low gains, low state, integer state) of the built-in controllers,
     or None for any other controller (it runs in Python)."""
-    if type(low) is not TensionController or type(distributor) is not TensionDistributor:
+    built_in = type(high) is Pid or (type(high) is AdaptiveRobust and high.theorem in (1, 2))
+    if not built_in or type(low) is not TensionController or type(distributor) is not TensionDistributor:
         return None
     law, state = np.zeros(LAW_SIZE), np.zeros(HIGH_SIZE)
     pi_low, pi_high = np.full(13, -np.inf), np.full(13, np.inf)
-    g = high.gains if type(high) in (AdaptiveRobust, Pid) else None
+    g = high.gains
     if type(high) is Pid:
         law[L_KIND] = PID
         for j in range(3):
             law[L_KP + j], law[L_KI + j], law[L_KDD + j] = g[f"Kp_{j + 1}"], g[f"Ki_{j + 1}"], g[f"Kd_{j + 1}"]
         state[H_INTEGRAL : H_INTEGRAL + 3] = high.integral
-    elif type(high) is AdaptiveRobust and high.theorem in (1, 2):
+    else:
         law[L_KIND] = THEOREM1 if high.theorem == 1 else THEOREM2
         law[L_LAMBDA] = g["Lambda"]
         law[L_KD : L_KD + 3] = [g[f"KD_{j}"] for j in (1, 2, 3)]
@@ -174,8 +175,6 @@ def pack(high: object, low: object, distributor: object) -> tuple[np.ndarray, ..
         law[L_VS_MAX] = high.varsigma_max
         state[H_PI : H_PI + 13], state[H_VS] = high.pi_hat, high.varsigma_hat
         pi_low[:], pi_high[:] = high.pi_low, high.pi_high
-    else:
-        return None
     state[H_SIGMA : H_SIGMA + 3] = high.sigma
     gains = np.array([low.gains["K_s"], low.gains["Lambda1"], low.gains["K_r"]])
     low_state = np.zeros((3, 6))
