@@ -26,11 +26,11 @@ if TYPE_CHECKING:
 def run(sim: CdsmSimulation, n: int) -> bool:
     """Advance `sim` by up to n ticks with the compiled tick; False (nothing done) if it cannot."""
     fns = addresses()
-    if (fns is None or compiled.pack(sim.high, sim.low, sim.distributor) is None
+    packed = compiled.pack(sim.high, sim.low, sim.distributor)
+    if (fns is None or packed is None
             or tuple(getattr(sim.high, "lengths_m", sim.desc.arm.lengths_m)) != tuple(sim.desc.arm.lengths_m)):
         return False
     while n > 0 and sim.health.ok:
-        packed = compiled.pack(sim.high, sim.low, sim.distributor)
         done, status = _call(sim, fns, packed, n)
         compiled.unpack(sim.high, sim.low, sim.distributor, packed)
         n -= done
@@ -39,6 +39,7 @@ def run(sim: CdsmSimulation, n: int) -> bool:
         elif status == k.PYTHON:
             sim.step()
             n -= 1
+            packed = compiled.pack(sim.high, sim.low, sim.distributor)  # the state (and gains) the step left
     return True
 
 
