@@ -29,6 +29,7 @@ from cdm_console.console.results import RunResult, score
 from cdm_console.params import require_choice
 from cdm_console.registry import RobotKit, get_kit
 from cdm_console.sim.numba_cache import cold_cache_note
+from cdm_console.sim.runner import first_ticks
 from cdm_console.sim.simulation import Simulation, Snapshot
 
 
@@ -541,17 +542,14 @@ class Runtime:
 
 
 def _warm_up(sim: Simulation) -> None:
-    """Step once and reset, before the run is shown and outside the lock.
+    """Step (`first_ticks`) and reset, before the run is shown and outside the lock.
 
     A kit's first tick may compile its kernels (seconds on a cold cache); done here, it never
     holds the runtime's lock. A first tick that fails is left for the run's own first tick to
     report as a fault.
     """
     with contextlib.suppress(Exception):  # reported by the run's own first tick, with the console up
-        sim.step()
-        step_many = getattr(sim, "step_many", None)
-        if step_many is not None:
-            step_many(2)  # the batched ticks may have their own kernels
+        first_ticks(sim)
     note = cold_cache_note()
     if note:
         print(note, file=sys.stderr, flush=True)

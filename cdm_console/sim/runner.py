@@ -22,3 +22,12 @@ def run_to_end(sim: Any, on_tick: Callable[[], None] | None = None) -> float:
         if not sim.health.ok:
             break
     return time.perf_counter() - start
+
+
+def first_ticks(sim: Any) -> None:
+    """A tick by each way a run steps (`step_many`'s, which may be compiled, where the simulation offers it,
+    then `step`): what a cold kernel cache compiles, it compiles here."""
+    step_many = getattr(sim, "step_many", None)
+    if step_many is not None:
+        step_many(1)
+    sim.step()

@@ -28,13 +28,10 @@ WORKER_SETUP = "cdm_console.studies.worker_setup"
 def warm_up(spec: StudySpec) -> None:
     """Build the base run and take a tick in this process, so that a cold numba cache compiles once, here."""
     from cdm_console.registry import get_kit
+    from cdm_console.sim.runner import first_ticks
 
-    sim = get_kit(spec.robot).build(spec.experiment, spec.controller, overrides=dict(spec.base),
-                                    calibration=spec.calibration)
-    step_many = getattr(sim, "step_many", None)
-    if step_many is not None:
-        step_many(1)
-    sim.step()
+    first_ticks(get_kit(spec.robot).build(spec.experiment, spec.controller, overrides=dict(spec.base),
+                                          calibration=spec.calibration))
 
 
 @contextmanager
