@@ -46,18 +46,13 @@ def test_every_frame_is_posed_as_viser_poses_it(server: viser.ViserServer, path:
             assert np.abs(p - p_ref).max() < 1e-12
 
 
-def test_a_robot_standing_still_sends_nothing(server: viser.ViserServer) -> None:
+def test_a_robot_standing_still_sends_nothing(server: viser.ViserServer, monkeypatch: pytest.MonkeyPatch) -> None:
     urdf = ViserUrdf(server, ROOT / "robots/lims_elbow/lims_elbow.urdf", root_node_name="/still")
     pose = UrdfPose(urdf)
     pose.update([0.3])
     sent: list[object] = []
-    websock = server._websock_server
-    original = websock.queue_message
-    websock.queue_message = sent.append  # type: ignore[method-assign]
-    try:
-        pose.update([0.3])
-        assert sent == []
-        pose.update([0.31])
-        assert len(sent) == 2  # the two elbow joints turn (elbow_2 mimics elbow_1); the tip's fixed joint not
-    finally:
-        websock.queue_message = original  # type: ignore[method-assign]
+    monkeypatch.setattr(server._websock_server, "queue_message", sent.append)
+    pose.update([0.3])
+    assert sent == []
+    pose.update([0.31])
+    assert len(sent) == 2  # the two elbow joints turn (elbow_2 mimics elbow_1); the tip's fixed joint not

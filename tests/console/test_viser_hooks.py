@@ -100,19 +100,16 @@ def test_missing_internals_fail_loudly() -> None:
         viser_hooks.handle_uuid(object())
 
 
-def test_uplot_data_set_through_the_hook_is_what_visers_own_assignment_sends(server: viser.ViserServer) -> None:
+def test_uplot_data_set_through_the_hook_is_what_visers_own_assignment_sends(
+        server: viser.ViserServer, monkeypatch: pytest.MonkeyPatch) -> None:
     columns = (np.linspace(0.0, 1.0, 50), np.sin(np.linspace(0.0, 1.0, 50)), np.arange(50))  # the last is int
     series = tuple(uplot.Series(label=str(k)) for k in range(3))
     own, hooked = (server.gui.add_uplot(tuple(np.zeros(1) for _ in columns), series) for _ in range(2))
     sent: list[object] = []
-    websock = server._websock_server
-    original = websock.queue_message
-    websock.queue_message = sent.append  # type: ignore[method-assign]
-    try:
+    with monkeypatch.context() as patch:
+        patch.setattr(server._websock_server, "queue_message", sent.append)
         own.data = columns
         viser_hooks.set_uplot_data(hooked, columns)
-    finally:
-        websock.queue_message = original  # type: ignore[method-assign]
     (mine,), (theirs,) = ([m for m in sent if m.uuid == h._impl.uuid] for h in (hooked, own))
     assert mine.updates.keys() == theirs.updates.keys() == {"data"}
     for a, b in zip(mine.updates["data"], theirs.updates["data"], strict=True):
