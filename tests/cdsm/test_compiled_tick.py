@@ -19,6 +19,8 @@ SECONDS = 2.5
 PRESETS = [(name, {}) for name in load_description().presets] + [
     ("pid", {"pid_start": "holding"}), ("theorem2", {"capstan_model": "paid_out"})]
 IDS = ["-".join([controller, *(f"{k}={v}" for k, v in overrides.items())]) for controller, overrides in PRESETS]
+NUMPY_BLAS = pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+"""The compiled tick calls numpy's own scipy-openblas64; with another BLAS the Python tick runs (nothing to compare)."""
 
 
 def _assert_same_record(python: CdsmSimulation, fast: CdsmSimulation) -> None:
@@ -33,7 +35,7 @@ def _python_ticks(sim: CdsmSimulation, n: int) -> None:
         sim.step()
 
 
-@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+@NUMPY_BLAS
 @pytest.mark.parametrize(("controller", "overrides"), PRESETS, ids=IDS)
 def test_compiled_ticks_reproduce_the_python_ticks(controller: str, overrides: dict[str, Any]) -> None:
     """Compiled calls, a few Python ticks between them, then compiled again: the record of a pure Python run."""
@@ -48,7 +50,7 @@ def test_compiled_ticks_reproduce_the_python_ticks(controller: str, overrides: d
     assert python.t == fast.t
 
 
-@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+@NUMPY_BLAS
 def test_a_live_change_takes_effect_at_the_next_compiled_call() -> None:
     python, fast = CdsmSimulation("theorem1"), CdsmSimulation("theorem1")
     _python_ticks(python, 100)
@@ -64,7 +66,7 @@ def test_a_live_change_takes_effect_at_the_next_compiled_call() -> None:
     assert fast.high.gains["rho"] == 60.0
 
 
-@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+@NUMPY_BLAS
 def test_a_diverging_compiled_run_stops_where_and_why_python_does() -> None:
     """T_min = 400, T_max = 450 N (tests/cdsm/test_envelope.py): the tensions run away."""
     python, fast = CdsmSimulation("theorem1", {"T_min": 400, "T_max": 450}), CdsmSimulation(
@@ -94,7 +96,7 @@ def test_a_plugin_controller_keeps_the_python_tick() -> None:
     _assert_same_record(python, plugin)
 
 
-@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+@NUMPY_BLAS
 def test_the_kernels_library_calls_are_numpys_operations_to_the_bit() -> None:
     """svd, the products the distribution and the laws use, and solve, on random data (singular included)."""
     fns, rng = numpy_blas.addresses(), np.random.default_rng(7)
@@ -129,7 +131,7 @@ def test_the_kernels_library_calls_are_numpys_operations_to_the_bit() -> None:
             assert np.array_equal(out3, -a_s.T @ nu)
 
 
-@pytest.mark.skipif(numpy_blas.addresses() is None, reason="numpy is not built on scipy-openblas64")
+@NUMPY_BLAS
 def test_a_tick_numpy_refuses_is_handed_to_the_python_tick() -> None:
     """A NaN joint angle (set by hand: the divergence check stops real runs first) makes numpy's SVD raise:
     the compiled call does nothing of that tick and `step` raises exactly as the Python tick does."""
