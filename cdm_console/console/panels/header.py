@@ -43,18 +43,17 @@ def gauge_html(gauge: GaugeView) -> str:
     def at(x: float) -> float:
         return 100.0 * (min(max(x, -span), span) + span) / (2.0 * span)
 
+    bounds = f"[{reading(gauge.low)}, {reading(gauge.high)}]"
     if not math.isfinite(gauge.value):  # no reading yet (a paused run at t = 0): neither inside nor out
         return (f'<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
-                f"<b>{html.escape(gauge.label)}</b> {html.escape(gauge.unit)}: no reading yet "
-                f"[{reading(gauge.low)}, {reading(gauge.high)}]</div>")
+                f"<b>{html.escape(gauge.label)}</b> {html.escape(gauge.unit)}: no reading yet {bounds}</div>")
     inside = gauge.low <= gauge.value <= gauge.high
     colour = "#2b8a3e" if inside else "#e03131"
     state = "within bounds" if inside else "OUT OF BOUNDS"
     return (
         '<div class="cdm-gauge" style="font-size:0.75em;padding:0 0.5em 0.4em 0.5em">'
         f"<div><b>{html.escape(gauge.label)}</b> = <span class=\"cdm-gauge-value\">{reading(gauge.value)}</span> "
-        f"{html.escape(gauge.unit)} <span style=\"color:{colour}\">{state}</span> "
-        f"[{reading(gauge.low)}, {reading(gauge.high)}]</div>"
+        f"{html.escape(gauge.unit)} <span style=\"color:{colour}\">{state}</span> {bounds}</div>"
         '<div style="position:relative;height:12px;background:#eee;border-radius:2px">'
         f'<div style="position:absolute;left:{at(gauge.low):.1f}%;width:{at(gauge.high) - at(gauge.low):.1f}%;'
         'height:100%;background:#d3f9d8"></div>'
