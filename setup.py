@@ -28,6 +28,7 @@ class BuildKernels(build_ext):
 
     def build_extensions(self) -> None:
         self.check_extensions_list(self.extensions)
+        sys.path.insert(0, str(Path(__file__).resolve().parent))  # the kernels are this source tree's
         for ext in list(self.extensions):
             if ext.name != KERNELS:
                 self.build_extension(ext)
@@ -45,7 +46,6 @@ class BuildKernels(build_ext):
 
     def _build_kernels(self, ext: Extension) -> None:
         """numba's LLVM pass makes the kernels' object files; the C compiler links them with numba's helpers."""
-        sys.path.insert(0, str(Path(__file__).resolve().parent))
         from cdm_console.aot_build import compiler
 
         compiled = compiler().distutils_extension()
@@ -57,7 +57,6 @@ class BuildKernels(build_ext):
 
 def _jit_only() -> bool:
     """Whether the build environment asks for numba's JIT kernels only (`jit.KERNELS_ENV`=jit), as a run can."""
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
     from cdm_console import jit
 
     return os.environ.get(jit.KERNELS_ENV) == "jit"
