@@ -1,8 +1,9 @@
 """Whether this process paid for compiling: the project's numba kernels that missed their disk cache.
 
-numba compiles a kernel on its first call unless its cache (beside the source, in __pycache__, or
-under $NUMBA_CACHE_DIR) holds it; the first run after an install or a change compiles, later runs
-load. The commands report a cold cache instead of paying for it silently.
+Where numba's JIT runs (asked for, or the compiled kernels missing or stale: `jit.py`), it compiles a kernel on its
+first call unless its cache (beside the source, in __pycache__, or under $NUMBA_CACHE_DIR) holds it:
+the first such run after a change compiles, later runs load. The commands report a cold cache, and
+why the JIT runs, instead of paying for it silently.
 """
 
 from __future__ import annotations
