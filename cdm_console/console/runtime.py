@@ -260,7 +260,7 @@ class Runtime:
             return 0.0005
         # Falling more than 0.2 s (wall) behind: re-anchor instead of trying to catch up forever.
         self._lagging = (target - sim.t) / self.speed > 0.2
-        if self._lagging:
+        if self._lagging or self._anchor is None:  # or the run started over in this batch (loop at end)
             self._anchor = (now, sim.t)
             return self._pace_period_s
         # Sleep until the ticks up to the last sample due within `pace_period_s` are due (the next tick if a

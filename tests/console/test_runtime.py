@@ -273,3 +273,21 @@ def test_the_run_thread_batches_ticks_yet_records_what_tick_by_tick_stepping_rec
     assert all(np.array_equal(a[c], b[c], equal_nan=True) for c in a)
     t = rt.history.window(["theta_deg"], 1e9, 10**6)[0]
     assert np.allclose(np.diff(t), 0.01, atol=1e-9)  # one sample every 10 ms of sim time, none lost
+
+
+def test_a_run_that_starts_over_inside_a_batch_keeps_its_clock(runtime: Runtime) -> None:
+    """Loop at end at a speed where the whole run is under 0.2 s of wall time: the batch that reaches the end
+    restarts the run (and its clock) without lagging behind; the thread must still pace the new run, not fail."""
+    runtime.loop_at_end = True
+    runtime.set_speed(20.0)
+    runtime._batch_budget_s = 60.0  # the batch reaches the end however loaded the machine
+    sim = runtime.sim
+    assert sim is not None
+    with runtime.lock:
+        while sim.t < sim.duration_s - 0.006:
+            assert runtime._tick()
+        runtime.paused = False
+        runtime._anchor = (time.perf_counter() - 0.0006, sim.t)  # the run's last ticks are due now
+        delay = runtime._advance()
+    assert sim.t == 0.0 and runtime.status().ticks == round(sim.duration_s / sim.control_dt)  # it started over
+    assert 0.0 <= delay <= runtime._pace_period_s and runtime._anchor is not None
