@@ -34,7 +34,7 @@ def typed_number(box: viser.GuiTextHandle, param: Param, kept: Any) -> Any:
     try:
         return param.parse(text)
     except ParamError as error:
-        box.value = f"{kept:g}"
+        box.value = str(kept)  # to its last digit: Next or Enter applies the box's text again
         raise ParamError(refusal(box.label, text, error, kept)) from None
 
 

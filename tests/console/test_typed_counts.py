@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import re
+from types import SimpleNamespace
 
 import pytest
 
 from cdm_console.calibration.fkin_procedure import FkinCalibration
 from cdm_console.calibration.rig import Rig
 from cdm_console.console.app import ConsoleApp
+from cdm_console.console.calibrate_tab import LOAD
+from cdm_console.console.typed_value import typed_number
 from cdm_console.params import ParamError
 
 from .conftest import wait_until
@@ -75,3 +78,12 @@ def test_the_known_load_is_parsed_here_and_garbage_keeps_the_mass_in_use(app: Co
     tab.next_button.value = "Next"
     wait_until(lambda: p.current.key == "sweep_loaded")
     assert p.params["known_load_kg"] == 1.25
+
+
+def test_the_box_shows_the_value_kept_to_its_last_digit() -> None:
+    """After garbage the box shows the value in use, which Next or Enter then applies again: it must read back
+    as that value, not as a six-digit rounding of it (1.23456789 kg once became 1.23457 kg at the next Next)."""
+    box = SimpleNamespace(label="Known load (kg)", value="abc")
+    with pytest.raises(ParamError, match=r'^Refused "abc" typed for Known load \(kg\): .*Kept 1\.23456789\.$'):
+        typed_number(box, LOAD, 1.23456789)  # type: ignore[arg-type]
+    assert LOAD.parse(box.value) == 1.23456789
