@@ -26,9 +26,8 @@ if TYPE_CHECKING:
 def run(sim: CdsmSimulation, n: int) -> bool:
     """Advance `sim` by up to n ticks with the compiled tick; False (nothing done) if it cannot."""
     fns = addresses()
-    packed = compiled.pack(sim.high, sim.low, sim.distributor)
-    if (fns is None or packed is None
-            or tuple(getattr(sim.high, "lengths_m", sim.desc.arm.lengths_m)) != tuple(sim.desc.arm.lengths_m)):
+    packed = None if fns is None else compiled.pack(sim.high, sim.low, sim.distributor)
+    if packed is None or tuple(getattr(sim.high, "lengths_m", sim.desc.arm.lengths_m)) != tuple(sim.desc.arm.lengths_m):
         return False
     while n > 0 and sim.health.ok:
         done, status = _call(sim, fns, packed, n)
