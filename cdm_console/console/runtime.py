@@ -4,10 +4,10 @@
 callbacks, from the render loop — holds `Runtime.lock`. The sim thread steps control ticks in
 short batches so a GUI callback never waits more than a few milliseconds for the lock: up to the
 next plot sample in one `step_many` call where the simulation offers one (compiled for the LIMS
-built-in controllers), tick by tick while the operator's hand moves the tip; it sleeps until the
-next sample is due. A step
-that raises, a simulation that reports divergence, or a signal that turns non-finite pauses
-the run and records why: the server keeps serving.
+and CDSM built-in controllers), tick by tick while the operator's hand moves the tip; between
+batches it sleeps until the next samples are due (at most `pace_period_s`). A step that raises,
+a simulation that reports divergence, or a signal that turns non-finite pauses the run and
+records why: the server keeps serving.
 """
 
 from __future__ import annotations
@@ -29,6 +29,7 @@ from cdm_console.console.results import RunResult, score
 from cdm_console.params import require_choice
 from cdm_console.registry import RobotKit, get_kit
 from cdm_console.sim.numba_cache import cold_cache_note
+from cdm_console.sim.runner import first_ticks
 from cdm_console.sim.simulation import Simulation, Snapshot
 
 
@@ -259,7 +260,7 @@ class Runtime:
             return 0.0005
         # Falling more than 0.2 s (wall) behind: re-anchor instead of trying to catch up forever.
         self._lagging = (target - sim.t) / self.speed > 0.2
-        if self._lagging:
+        if self._lagging or self._anchor is None:  # or the run started over in this batch (loop at end)
             self._anchor = (now, sim.t)
             return self._pace_period_s
         # Sleep until the ticks up to the last sample due within `pace_period_s` are due (the next tick if a
@@ -541,17 +542,14 @@ class Runtime:
 
 
 def _warm_up(sim: Simulation) -> None:
-    """Step once and reset, before the run is shown and outside the lock.
+    """Step (`first_ticks`) and reset, before the run is shown and outside the lock.
 
     A kit's first tick may compile its kernels (seconds on a cold cache); done here, it never
     holds the runtime's lock. A first tick that fails is left for the run's own first tick to
     report as a fault.
     """
     with contextlib.suppress(Exception):  # reported by the run's own first tick, with the console up
-        sim.step()
-        step_many = getattr(sim, "step_many", None)
-        if step_many is not None:
-            step_many(2)  # the batched ticks may have their own kernels
+        first_ticks(sim)
     note = cold_cache_note()
     if note:
         print(note, file=sys.stderr, flush=True)
