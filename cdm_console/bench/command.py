@@ -24,7 +24,7 @@ from typing import Any
 from cdm_console import jit
 from cdm_console.registry import get_kit, robot_names
 from cdm_console.sim.numba_cache import compiled_in_this_process
-from cdm_console.sim.runner import run_to_end
+from cdm_console.sim.runner import first_ticks, run_to_end
 
 
 def _machine() -> str:
@@ -96,11 +96,7 @@ def _warm_up(robot: str) -> str:
     """Build and step each robot once before timing, and say whether that compiled (a cold numba cache)."""
     kit = get_kit(robot)
     start = time.perf_counter()
-    sim = kit.build(kit.default_experiment, kit.default_controller)
-    step_many = getattr(sim, "step_many", None)
-    if step_many is not None:
-        step_many(1)
-    sim.step()
+    first_ticks(kit.build(kit.default_experiment, kit.default_controller))
     spent = time.perf_counter() - start
     compiled = len(compiled_in_this_process())
     state = f"cold: {compiled} kernels compiled so far in this process" if compiled else "warm"

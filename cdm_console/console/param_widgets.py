@@ -1,8 +1,8 @@
 """Widgets generated from `Param` declarations, one per parameter, applied live at a bounded rate.
 
 Nothing here knows which parameters exist: sliders, dropdowns and checkboxes are derived from
-each declaration's kind, range, step, unit and description. A value from a slider (or its typed
-box) or a text field applies at once, unless the same widget applied one less than
+each declaration's kind, range, step, unit and description. A value from a slider or a text field
+applies at once, unless the same widget applied one less than
 `apply_interval_s` ago: then it waits until that interval has passed, and only the newest waiting
 value applies. So a drag in progress reaches the plant every `apply_interval_s` and its final value
 right after the release, and the server never writes to a widget while the operator is moving it.
@@ -24,9 +24,6 @@ from cdm_console.console.folders import filled_folder
 from cdm_console.console.guard import guarded
 from cdm_console.console.labels import label_of
 from cdm_console.params import Param, ParamError
-
-CLAMP_ECHO_S = 2.0
-"""How long after a refusal a bound arriving from the same widget is taken as the box's clamp."""
 
 Apply = Callable[[str, Any, "viser.ClientHandle | None"], Any]
 """Validate and store a value asked for by a client (None: the server); returns it as stored or raises ParamError."""
@@ -102,15 +99,13 @@ class ParamWidgets:
         self._on_refused = on_refused
         self._interval_s = apply_interval_s
         self.clock: Callable[[], float] = time.monotonic
-        """Seconds, for the apply interval and the clamp echo (a test may stand it still)."""
+        """Seconds, for the apply interval (a test may stand it still)."""
         self._lock = threading.RLock()
         """Re-entrant: assigning a widget's value runs its callback in the same thread."""
         self._pending: dict[str, tuple[Any, viser.ClientHandle | None]] = {}
         """The newest value of each widget still waiting for its interval, and the tab that sent it."""
         self._applied_at: dict[str, float] = {}
         """When a value of each widget was last applied (monotonic seconds)."""
-        self._refused: dict[str, float] = {}
-        """When a value of each parameter was last refused (monotonic seconds)."""
         self.params: dict[str, Param] = {p.name: p for p in params}
         self.values: dict[str, Any] = {name: values[name] for name in self.params}
         self.handles: dict[str, Any] = {}
@@ -169,36 +164,10 @@ class ParamWidgets:
                 # The widget is back at the stored value (a snap-back, or dragged there and back).
                 self._pending.pop(name, None)
                 return
-            if self._is_blur_clamp(name, value):
-                self._pending.setdefault(name, (self.values[name], None))
-                return  # the typed out-of-range value is what the operator meant: it is (or was) refused
             self._pending[name] = (value, client)
             due = not throttled or self.clock() - self._applied_at.get(name, -math.inf) >= self._interval_s
         if due:
             self._apply_pending(name)
-
-    def _is_blur_clamp(self, name: str, value: Any) -> bool:
-        """Whether `value` is the slider box clamping an out-of-range typed value to a bound.
-
-        The box beside a viser slider clamps to the slider's range when it loses focus, and a
-        slow browser may do so after the typed value was already refused: a bound that follows
-        an out-of-range value (pending, or refused in the last `CLAMP_ECHO_S`) is that clamp,
-        not the operator's choice.
-        """
-        if value not in (self.params[name].low, self.params[name].high):
-            return False
-        pending = self._pending.get(name)
-        if pending is not None and self._out_of_range(name, pending[0]):
-            return True
-        refused = self._refused.get(name)
-        return refused is not None and self.clock() - refused < CLAMP_ECHO_S
-
-    def _out_of_range(self, name: str, value: Any) -> bool:
-        try:
-            self.params[name].validate(value)
-        except ParamError:
-            return True
-        return False
 
     def flush(self, *, force: bool = False) -> None:
         """Apply every waiting value whose widget's interval has passed (all of them if `force`)."""
@@ -218,12 +187,11 @@ class ParamWidgets:
 
     def _commit(self, name: str, value: Any, client: viser.ClientHandle | None) -> None:
         if value == self.values[name]:
-            self.show(name, value)  # a clamp echo held back by `_is_blur_clamp`: put the widget right
+            self.show(name, value)  # stored meanwhile by another way in (a preset, typed text): put the widget right
             return
         try:
             stored = self._apply(name, value, client)
         except ParamError as error:
-            self._refused[name] = self.clock()
             self._on_refused(f"Refused: {error}. Kept {self.values[name]!r}.", client)
             self.show(name, self.values[name])
             return

@@ -79,25 +79,6 @@ def test_out_of_range_typed_value_is_refused_with_the_range(app: ConsoleApp) -> 
     assert app.runtime.sim is not None and app.runtime.sim.params["tau_m"] == 5.0
 
 
-def test_an_out_of_range_value_clamped_by_the_box_on_blur_is_still_refused(app: ConsoleApp) -> None:
-    slider = tune_handle(app, "tau_m")
-    slider.value = 99.0  # typed
-    slider.value = 20.0  # the box clamps to the slider's maximum as it loses focus
-    wait_until(lambda: "Refused" in app.header.notice)
-    assert "tau_m = 99 is out of range" in app.header.notice
-    wait_until(lambda: slider.value == 5.0)
-    assert app.runtime.sim is not None and app.runtime.sim.params["tau_m"] == 5.0 and not app.runtime.sim._queued
-
-
-def test_a_clamp_arriving_after_the_refusal_is_undone_too(app: ConsoleApp) -> None:
-    slider = tune_handle(app, "tau_m")
-    slider.value = 99.0
-    wait_until(lambda: "Refused" in app.header.notice and slider.value == 5.0)
-    slider.value = 20.0  # a slow browser's box clamps only now
-    wait_until(lambda: slider.value == 5.0)
-    assert app.runtime.sim is not None and not app.runtime.sim._queued
-
-
 def test_a_bound_chosen_on_purpose_is_accepted(app: ConsoleApp) -> None:
     tune_handle(app, "tau_m").value = 20.0
     wait_until(lambda: app.runtime.sim is not None and app.runtime.sim._queued == [("tau_m", 20.0)])
