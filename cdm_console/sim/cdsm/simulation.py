@@ -25,6 +25,7 @@ from cdm_console.model.cdsm.description import CdsmDescription, load_description
 from cdm_console.model.cdsm.regressor import regressor
 from cdm_console.model.cdsm.urdf import JOINT_NAMES
 from cdm_console.params import ParamSet
+from cdm_console.sim.batched import SteppedInBatches
 from cdm_console.sim.cdsm.metrics import charging_metrics, gain_conditions
 from cdm_console.sim.cdsm.plant import CdsmPlant
 from cdm_console.sim.param_changes import ParamChanges
@@ -56,7 +57,7 @@ def _world(planar: np.ndarray) -> np.ndarray:
     return np.stack([planar[..., 0], np.zeros(planar.shape[:-1]), planar[..., 1]], axis=-1)
 
 
-class CdsmSimulation:
+class CdsmSimulation(SteppedInBatches):
     """The `Simulation` of a charging run with controller theorem1, theorem2 or pid."""
 
     robot = "cdsm_3dof"
@@ -179,20 +180,11 @@ class CdsmSimulation:
                      q_m, dist.feasible)
         self._check_health()
 
-    def step_many(self, n: int) -> None:
-        """n control ticks, as n calls of `step`: in compiled calls where the controllers are the built-in ones
-        (`sim.cdsm.compiled_run`, bit for bit the same), else tick by tick."""
+    def _run_compiled(self, n: int) -> bool:
+        """Up to n ticks in the compiled tick (`sim.cdsm.compiled_run`); False where the run cannot take it."""
         from cdm_console.sim.cdsm import compiled_run  # imports this module
 
-        if not self.health.ok or n <= 0:
-            return
-        self._follow(self.changes.apply(self.t))
-        if compiled_run.run(self, n):
-            return
-        for _ in range(n):
-            self.step()
-            if not self.health.ok:
-                return
+        return compiled_run.run(self, n)
 
     def reference_arrays(self) -> tuple[np.ndarray, ...]:
         """(q_d, q_d_dot, q_d_ddot, reference tip) of every tick, as (ticks, 3) arrays for the compiled tick."""

@@ -58,6 +58,7 @@ def run(sim: LimsSimulation, n: int) -> bool:
     head, count = (int(v) for v in delay_state)
     sim.delay_line = deque(DriveCommand(*(float(v) for v in delay[(head + i) % tick.DELAY_CAPACITY]))
                            for i in range(count))
+    sim._check_health()
     return True
 
 

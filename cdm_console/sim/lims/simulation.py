@@ -24,6 +24,7 @@ from cdm_console.model.lims.drive import DriveCommand
 from cdm_console.model.lims.dynamics import ElbowDynamics
 from cdm_console.model.lims.sensors import DifferencingEncoder, counts_step, encoder_step, quantise
 from cdm_console.params import ParamSet
+from cdm_console.sim.batched import SteppedInBatches
 from cdm_console.sim.lims import kernel
 from cdm_console.sim.lims.metrics import lims_metrics
 from cdm_console.sim.lims.params import rig_params
@@ -62,7 +63,7 @@ THETA_LIMIT_RAD = math.radians(120.0)
 TENSION_LIMIT_N = 5000.0
 
 
-class LimsSimulation:
+class LimsSimulation(SteppedInBatches):
     """A LIMS elbow run implementing the `Simulation` protocol."""
 
     robot = "lims_elbow"
@@ -157,21 +158,11 @@ class LimsSimulation:
         self.t = plant.t
         self._check_health()
 
-    def step_many(self, n: int) -> None:
-        """n control ticks, as n calls of `step`: in one compiled call where the run allows it
-        (`sim.lims.compiled_run`), else tick by tick."""
+    def _run_compiled(self, n: int) -> bool:
+        """Up to n ticks in the compiled tick (`sim.lims.compiled_run`); False where the run cannot take it."""
         from cdm_console.sim.lims import compiled_run  # imports this module
 
-        if not self.health.ok or n <= 0:
-            return
-        self._follow(self.changes.apply(self.t))
-        if compiled_run.run(self, n):
-            self._check_health()
-            return
-        for _ in range(n):
-            self.step()
-            if not self.health.ok:
-                return
+        return compiled_run.run(self, n)
 
     def delay_ticks(self) -> int:
         """Control periods between a command and the drive acting on it."""
