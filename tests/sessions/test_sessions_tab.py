@@ -74,11 +74,13 @@ def test_replay_draws_the_recording_and_the_scrubber_moves_it(app: ConsoleApp, r
     assert replay is not None and "Replaying" in app.header.notice
     app.runtime.resume()  # the live run goes on; the scene must keep showing the recording
     target = replay.t_start + 0.6 * (replay.t_end - replay.t_start)
-    tab.timeline.value = target  # scrub
-    wait_until(lambda: drawn and abs(drawn[-1].t - target) < 0.03)
     frames = load_session("r1", root).frames
+    # the frame recorded nearest the target (frames come at the render rate, with gaps when it stalls)
     expected = frames.snapshot(frames.index_at(target))
-    assert drawn[-1].joint_angles_rad == expected.joint_angles_rad and drawn[-1].t == expected.t
+    assert expected.t != frames.snapshot(frames.index_at(replay.t_start)).t
+    tab.timeline.value = target  # scrub
+    wait_until(lambda: drawn and drawn[-1].t == expected.t)
+    assert drawn[-1].joint_angles_rad == expected.joint_angles_rad
     drawn.clear()
     live_t = sim_time(app)
     wait_until(lambda: sim_time(app) > live_t + 0.3)  # the live run goes on meanwhile...
