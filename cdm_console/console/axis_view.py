@@ -50,10 +50,14 @@ class AxisView:
 
 def view_for(values: np.ndarray, current: AxisView) -> AxisView:
     """The view to show `values` (a window of every signal of a chart) with: `current` while it still fits."""
-    finite = values[np.isfinite(values)]
-    if finite.size == 0:
+    if values.size == 0:
         return current
-    low, high = float(finite.min()), float(finite.max())
+    low, high = float(values.min()), float(values.max())
+    if not (math.isfinite(low) and math.isfinite(high)):  # NaN or ±inf somewhere: the range of the finite ones
+        finite = values[np.isfinite(values)]
+        if finite.size == 0:
+            return current
+        low, high = float(finite.min()), float(finite.max())
     span, level = high - low, max(abs(low), abs(high))
     if span <= FLAT * level or span == 0.0:
         return _flat(current, low)
@@ -72,7 +76,8 @@ def view_for(values: np.ndarray, current: AxisView) -> AxisView:
 
 
 def _fits(view: AxisView, low: float, high: float) -> bool:
-    shown_low, shown_high = view.show(np.array([low, high]))
+    scale = 10.0 ** view.exponent
+    shown_low, shown_high = (low - view.offset) / scale, (high - view.offset) / scale
     widest = PLAIN_SPAN if view == AxisView() else SHOWN_SPAN[1]
     return SHOWN_SPAN[0] <= shown_high - shown_low < widest and max(abs(shown_low), abs(shown_high)) < SHOWN_LEVEL
 

@@ -61,17 +61,30 @@ class SignalHistory:
         if t.size:
             rows = rows[t >= t[-1] - span_s]
         finite = np.isfinite(self._values[rows])
+        if finite.all():  # every chart keeps every row: thin and gather them once, for all the charts
+            return self._shared(_thin(rows, max_points), [list(names) for names in groups])
         return [self._thinned(rows, finite, list(names), max_points) for names in groups]
+
+    def _shared(self, order: np.ndarray, groups: list[list[str]]) -> list[tuple[np.ndarray, ...]]:
+        """Each group's columns from the same thinned `order` of rows (one gather; the t column is shared)."""
+        t = self._t[order]
+        block = np.ascontiguousarray(self._values[order].T)  # one contiguous row per signal
+        missing = np.full(order.size, np.nan)
+        return [(t, *(block[self._index[name]] if name in self._index else missing.copy() for name in names))
+                for names in groups]
 
     def _thinned(self, rows: np.ndarray, finite: np.ndarray, names: list[str],
                  max_points: int) -> tuple[np.ndarray, ...]:
         """The window's columns for `names`, from its `rows` (and which of their values are `finite`)."""
         known = [self._index[name] for name in names if name in self._index]
         # uPlot cannot scale an axis through NaN: rows where a shown signal is undefined are left out.
-        order = rows[np.all(finite[:, known], axis=1)] if known else rows
-        stride = max(1, -(-order.size // max_points))
-        # Thin from the newest sample backwards so the latest value is always drawn.
-        order = order[::-1][::stride][::-1]
+        order = _thin(rows[np.all(finite[:, known], axis=1)] if known else rows, max_points)
         columns = [self._values[order, self._index[name]] if name in self._index else np.full(order.size, np.nan)
                    for name in names]
         return (self._t[order], *columns)
+
+
+def _thin(order: np.ndarray, max_points: int) -> np.ndarray:
+    """Every k-th of these rows, at most `max_points`, counted from the newest so the latest value is always drawn."""
+    stride = max(1, -(-order.size // max_points))
+    return order[::-1][::stride][::-1]

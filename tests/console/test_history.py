@@ -35,3 +35,17 @@ def test_rows_with_an_undefined_shown_signal_are_left_out() -> None:
     assert list(t) == [0.01] and list(a) == [1.0]
     t, b = history.window(["b"], 10.0, max_points=100)
     assert list(b) == [1.0, 2.0, 3.0]
+
+
+def test_charts_get_the_same_columns_whether_or_not_another_signal_is_undefined() -> None:
+    """All rows defined: one gather serves every chart; one undefined value elsewhere: each chart its own rows."""
+    clean, holed = SignalHistory(["a", "b", "c"], capacity=700), SignalHistory(["a", "b", "c"], capacity=700)
+    for k in range(1000):  # wraps the ring buffer
+        row = {"a": math.sin(0.01 * k), "b": float(k), "c": 1.0}
+        clean.append(0.01 * k, row)
+        holed.append(0.01 * k, {**row, "c": math.nan} if k == 900 else row)
+    groups = [["a"], ["b", "a"], ["nowhere"]]
+    for shared, own in zip(clean.windows(groups, 5.0, 100), holed.windows(groups, 5.0, 100), strict=True):
+        assert len(shared) == len(own) and len(shared[0]) <= 100
+        for x, y in zip(shared, own, strict=True):
+            assert np.array_equal(x, y, equal_nan=True)
