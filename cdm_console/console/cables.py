@@ -10,6 +10,7 @@ import numpy as np
 import viser
 
 from cdm_console.console.colormap import tension_rgb, tension_state
+from cdm_console.console.viser_hooks import set_pose
 from cdm_console.sim.simulation import CableView
 
 THICKNESS_M = {"ok": 0.004, "low": 0.007, "slack": 0.007}
@@ -64,7 +65,7 @@ class CableLines:
                 continue
             line.points = segs
             label = self._labels[cable.name]
-            label.position = anchor
+            set_pose(label, position=anchor)
             shown_state, shown_rgb, shown_text = self._shown[cable.name]
             # Each property only when it changed: the label's tension changes far more often than its colour.
             if rgb != shown_rgb:

@@ -11,6 +11,8 @@ from collections.abc import Callable
 import numpy as np
 import viser
 
+from cdm_console.console.viser_hooks import set_pose
+
 HANDLE_RGB = (255, 140, 0)
 DragCallback = Callable[[np.ndarray | None], None]
 
@@ -44,15 +46,16 @@ class DragHandle:
         if tip_world_m is None:
             self.sphere.visible = False
             return
-        self.sphere.position = tip_world_m
-        self.sphere.visible = True
+        set_pose(self.sphere, position=tip_world_m)
+        if not self.sphere.visible:
+            self.sphere.visible = True
         if target_world_m is None:
             for node in (self._target, self._spring, self._label):
                 node.visible = False
             return
-        self._target.position = target_world_m
+        set_pose(self._target, position=target_world_m)
         self._spring.points = np.array([[tip_world_m, target_world_m]], dtype=np.float32)
-        self._label.position = target_world_m
+        set_pose(self._label, position=target_world_m)
         magnitude = 0.0 if force_world_n is None else float(np.linalg.norm(force_world_n))
         self._label.text = f"pull {magnitude:.1f} N"
         for node in (self._target, self._spring, self._label):

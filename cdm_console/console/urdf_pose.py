@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import viser.transforms as tf
 
-from cdm_console.console.viser_hooks import urdf_joint_frames
+from cdm_console.console.viser_hooks import set_pose, urdf_joint_frames
 
 Quaternion = tuple[float, float, float, float]
 Vector = tuple[float, float, float]
@@ -84,8 +84,6 @@ class UrdfPose:
         for joint in self._joints:
             wxyz, position = joint.pose(cfg)
             shown = joint.shown
-            if shown is None or shown[0] != wxyz:
-                joint.frame.wxyz = wxyz
-            if shown is None or shown[1] != position:
-                joint.frame.position = position
+            set_pose(joint.frame, wxyz=wxyz if shown is None or shown[0] != wxyz else None,
+                     position=position if shown is None or shown[1] != position else None)
             joint.shown = (wxyz, position)

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import viser
+import viser._messages as viser_messages
 import websockets.asyncio.server as ws_server
 from websockets.asyncio.server import ServerConnection
 from websockets.http11 import Request, Response
@@ -143,3 +144,33 @@ def set_uplot_data(handle: viser.GuiUplotHandle, columns: tuple[np.ndarray, ...]
     data = tuple(np.asarray(column, dtype=np.float64) for column in columns)
     props.data = data
     queue("data", data)
+
+
+def _close(values: tuple[float, ...], current: np.ndarray) -> bool:
+    """`np.allclose(values, current)` (its default tolerances) for a few floats, in a fraction of its time."""
+    return all(v == c or abs(v - c) <= 1e-8 + 1e-5 * abs(c) for v, c in zip(values, current.tolist(), strict=True))
+
+
+def set_pose(handle: viser.SceneNodeHandle, *, wxyz: tuple[float, ...] | None = None,
+             position: tuple[float, ...] | np.ndarray | None = None) -> None:
+    """`handle.wxyz = wxyz` and `handle.position = position` without viser's numpy round trip (np.allclose
+    alone costs ~20 µs an assignment): the same skip of a value close to the shown one, the same messages.
+    A removed node is refused as viser refuses it."""
+    impl = getattr(handle, "_impl", None)
+    queue = getattr(getattr(impl, "api", None), "_queue_scene_message", None)
+    if not callable(queue) or not all(hasattr(impl, name) for name in ("wxyz", "position", "name", "removed")):
+        raise ViserInternalsChanged("a scene node handle has no _impl.wxyz, .position, .name, .removed or "
+                                    "_impl.api._queue_scene_message")
+    if impl.removed:
+        raise RuntimeError(f"Cannot assign to a removed {type(handle).__name__}.")
+    for value, current, message in ((wxyz, impl.wxyz, viser_messages.SetOrientationMessage),
+                                    (position, impl.position, viser_messages.SetPositionMessage)):
+        if value is None:
+            continue
+        cast = tuple(map(float, value))
+        if len(cast) != current.size:
+            raise ValueError(f"Expected a vector of length {current.size}, but got {len(cast)} instead")
+        if _close(cast, current):
+            continue
+        current[:] = cast
+        queue(message(impl.name, cast))

@@ -118,3 +118,26 @@ def test_uplot_data_set_through_the_hook_is_what_visers_own_assignment_sends(
     hooked.remove()
     with pytest.raises(RuntimeError, match="removed"):
         viser_hooks.set_uplot_data(hooked, columns)
+
+
+def test_a_pose_set_through_the_hook_is_what_visers_own_assignment_sends(
+        server: viser.ViserServer, monkeypatch: pytest.MonkeyPatch) -> None:
+    own, hooked = (server.scene.add_frame(name) for name in ("/own", "/hooked"))
+    poses = [((0.6, 0.8, 0.0, 0.0), (0.1, 0.2, 0.3)),
+             ((0.6, 0.8, 0.0, 0.0), (0.1, 0.2, 0.3 + 1e-12)),  # numerically unchanged: viser sends nothing
+             ((1.0, 0.0, 0.0, 0.0), np.array([0.1, 0.2, 0.4]))]
+    sent: list[object] = []
+    with monkeypatch.context() as patch:
+        patch.setattr(server._websock_server, "queue_message", sent.append)
+        for wxyz, position in poses:
+            own.wxyz, own.position = wxyz, position
+            viser_hooks.set_pose(hooked, wxyz=wxyz, position=position)
+    mine, theirs = ([(type(m).__name__, getattr(m, "wxyz", None), getattr(m, "position", None), m.owner)
+                     for m in sent if m.name == name] for name in ("/hooked", "/own"))
+    assert mine == theirs and len(mine) == 4
+    assert np.array_equal(hooked.wxyz, own.wxyz) and np.array_equal(hooked.position, own.position)
+    with pytest.raises(ValueError, match="length 3"):
+        viser_hooks.set_pose(hooked, position=(0.0, 0.0))
+    hooked.remove()
+    with pytest.raises(RuntimeError, match="removed"):
+        viser_hooks.set_pose(hooked, position=(0.0, 0.0, 0.0))
