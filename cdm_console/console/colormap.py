@@ -6,8 +6,6 @@ F_0 to the high end of the map it runs through a calm green-to-blue ramp. Slack 
 
 from __future__ import annotations
 
-import numpy as np
-
 SLACK_RGB = (150, 150, 150)
 """A cable carrying no tension at all."""
 LOW_RGB = ((220, 30, 30), (245, 150, 30))
@@ -19,9 +17,8 @@ OK_RGB = ((40, 170, 90), (40, 110, 210), (110, 40, 180))
 def _ramp(stops: tuple[tuple[int, int, int], ...], x: float) -> tuple[int, int, int]:
     x = min(max(x, 0.0), 1.0) * (len(stops) - 1)
     i = min(int(x), len(stops) - 2)
-    a, b = np.asarray(stops[i], float), np.asarray(stops[i + 1], float)
-    r, g, bl = a + (b - a) * (x - i)
-    return round(float(r)), round(float(g)), round(float(bl))
+    a, b, f = stops[i], stops[i + 1], x - i
+    return round(a[0] + (b[0] - a[0]) * f), round(a[1] + (b[1] - a[1]) * f), round(a[2] + (b[2] - a[2]) * f)
 
 
 def tension_rgb(tension_n: float, low_limit_n: float, high_limit_n: float) -> tuple[int, int, int]:

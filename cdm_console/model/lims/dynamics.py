@@ -150,13 +150,14 @@ class ElbowDynamics:
         jac = pin.getFrameJacobian(self.model, data, tip, pin.LOCAL_WORLD_ALIGNED)
         return data.oMf[tip].translation.copy(), 0.5 * (jac[:3, 0] + jac[:3, 1])
 
-    def forearm_point(self, theta: float, local: np.ndarray) -> np.ndarray:
-        """World position (m) of the point `local` (m) of the forearm's joint frame."""
+    def forearm_points(self, theta: float, *local: np.ndarray) -> list[np.ndarray]:
+        """World positions (m) of the points `local` (m) of the forearm's joint frame (one kinematics pass for all)."""
         import pinocchio as pin
 
         model, data = self.model, self.data
         pin.forwardKinematics(model, data, np.array([0.5 * theta, 0.5 * theta]))
-        return data.oMi[model.getJointId(FOREARM_JOINT)].act(local)
+        placement = data.oMi[model.getJointId(FOREARM_JOINT)]
+        return [placement.act(point) for point in local]
 
     def potential_energy(self, theta: float) -> float:
         """Gravitational potential energy V(theta) (J), Pinocchio's datum."""

@@ -26,21 +26,24 @@ class LimsView:
     def __init__(self, description: LimsDescription) -> None:
         self.description = description
         self.dynamics: ElbowDynamics | None = None
+        d, rho = description.d_m, description.rho_m
+        self._routing = tuple((np.array([side * rho, 0.0, DRUM_Z]), np.array([side * d, 0.0, FIXED_PULLEY_Z]),
+                               np.array([side * d, 0.0, FIXED_PULLEY_Z]) + np.array([0.0, 0.0, 0.004]),
+                               np.array([MOVING_PULLEY_X, 0.0, side * d])) for side in (-1.0, 1.0))
+        """Per cable: the drum point, the fixed pulley, the point just above it (world) and the movable pulley
+        (on the forearm)."""
 
-    def _forearm_point(self, theta: float, x: float, z: float) -> np.ndarray:
+    def _forearm_points(self, theta: float, *xz: tuple[float, float]) -> list[np.ndarray]:
         assert self.dynamics is not None
-        return self.dynamics.forearm_point(theta, np.array([x, 0.0, z]))
+        return self.dynamics.forearm_points(theta, *(np.array([x, 0.0, z]) for x, z in xz))
 
     def cable_polylines(self, theta: float) -> tuple[np.ndarray, np.ndarray]:
         """World polylines of cable 1 and cable 2: drum -> fixed pulley -> movable pulley."""
-        d, rho = self.description.d_m, self.description.rho_m
-        lines = []
-        for side in (-1.0, 1.0):
-            drum = np.array([side * rho, 0.0, DRUM_Z])
-            fixed = np.array([side * d, 0.0, FIXED_PULLEY_Z])
-            moving = self._forearm_point(theta, MOVING_PULLEY_X, side * d)
-            lines.append(np.stack([drum, fixed, moving, fixed + np.array([0.0, 0.0, 0.004])]))
-        return lines[0], lines[1]
+        assert self.dynamics is not None
+        moving = self.dynamics.forearm_points(theta, *(pulley for *_, pulley in self._routing))
+        line1, line2 = (np.stack([drum, fixed, pulley, top])
+                        for (drum, fixed, top, _), pulley in zip(self._routing, moving, strict=True))
+        return line1, line2
 
     def snapshot(self, sim: LimsSimulation) -> Snapshot:
         """The frame for the console."""
@@ -100,8 +103,8 @@ class LimsView:
         if stick is None:
             return ()
         toward_camera = np.array([0.0, -0.03, 0.0])
-        inner = self._forearm_point(stick.angle_rad, 0.18, 0.0) + toward_camera
-        outer = self._forearm_point(stick.angle_rad, 0.27, 0.0) + toward_camera
+        inner, outer = self._forearm_points(stick.angle_rad, (0.18, 0.0), (0.27, 0.0))
+        inner, outer = inner + toward_camera, outer + toward_camera
         return (ObstacleView("stick", np.stack([inner, outer]), contact_force_n, stick.break_force_n, stick.broken),)
 
     def plot_specs(self) -> tuple[PlotSpec, ...]:
