@@ -10,7 +10,7 @@ import numpy as np
 import viser
 
 from cdm_console.console.colormap import tension_rgb, tension_state
-from cdm_console.console.viser_hooks import set_pose
+from cdm_console.console.viser_hooks import set_points, set_pose
 from cdm_console.sim.simulation import CableView
 
 THICKNESS_M = {"ok": 0.004, "low": 0.007, "slack": 0.007}
@@ -20,7 +20,7 @@ SUFFIX = {"ok": "", "low": " < F₀", "slack": " SLACK"}
 def segments(points_world_m: np.ndarray) -> np.ndarray:
     """(N, 3) polyline → (N−1, 2, 3) line segments."""
     p = np.asarray(points_world_m, dtype=np.float32)
-    return np.stack([p[:-1], p[1:]], axis=1)
+    return np.repeat(p, 2, axis=0)[1:-1].reshape(-1, 2, p.shape[1])  # p0 p1, p1 p2, ...: one copy
 
 
 def _colors(rgb: tuple[int, int, int], shape: tuple[int, ...]) -> np.ndarray:
@@ -63,7 +63,7 @@ class CableLines:
                 )
                 self._shown[cable.name] = (state, rgb, text)
                 continue
-            line.points = segs
+            set_points(line, segs)
             label = self._labels[cable.name]
             set_pose(label, position=anchor)
             shown_state, shown_rgb, shown_text = self._shown[cable.name]

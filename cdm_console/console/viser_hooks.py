@@ -174,3 +174,25 @@ def set_pose(handle: viser.SceneNodeHandle, *, wxyz: tuple[float, ...] | None = 
             continue
         current[:] = cast
         queue(message(impl.name, cast))
+
+
+def set_points(handle: viser.LineSegmentsHandle, points: np.ndarray) -> None:
+    """`handle.points = points` without viser's per-assignment type-hint casting (~3x its cost): the same dtype
+    (the shown array's), the same skip of unchanged points, the same message. A removed node is refused."""
+    impl = getattr(handle, "_impl", None)
+    current = getattr(getattr(impl, "props", None), "points", None)
+    queue, assigned = getattr(handle, "_queue_update", None), getattr(handle, "_on_prop_assigned", None)
+    if not (isinstance(current, np.ndarray) and callable(queue) and callable(assigned) and hasattr(impl, "removed")):
+        raise ViserInternalsChanged("a line-segments handle has no _impl.props.points array, _impl.removed, "
+                                    "_queue_update or _on_prop_assigned")
+    if impl.removed:
+        raise RuntimeError(f"Cannot assign to 'points' on a removed {type(handle).__name__}.")
+    value = np.asarray(points).astype(current.dtype)  # a private copy, as viser's cast makes
+    if np.array_equal(current, value):
+        return
+    if value.shape == current.shape:
+        current[:] = value
+    else:
+        impl.props.points = value.copy()
+    queue("points", value)
+    assigned("points")

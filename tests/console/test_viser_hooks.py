@@ -141,3 +141,26 @@ def test_a_pose_set_through_the_hook_is_what_visers_own_assignment_sends(
     hooked.remove()
     with pytest.raises(RuntimeError, match="removed"):
         viser_hooks.set_pose(hooked, position=(0.0, 0.0, 0.0))
+
+
+def test_points_set_through_the_hook_are_what_visers_own_assignment_sends(
+        server: viser.ViserServer, monkeypatch: pytest.MonkeyPatch) -> None:
+    own, hooked = (server.scene.add_line_segments(name, np.zeros((2, 2, 3)), (0, 0, 0)) for name in ("/own", "/hooked"))
+    first = np.arange(12.0).reshape(2, 2, 3)
+    shapes = [first, first.copy(), np.ones((3, 2, 3))]  # new, unchanged (nothing sent), another shape
+    sent: list[object] = []
+    with monkeypatch.context() as patch:
+        patch.setattr(server._websock_server, "queue_message", sent.append)
+        for points in shapes:
+            own.points = points
+            viser_hooks.set_points(hooked, points)
+    mine, theirs = ([m.updates["points"] for m in sent if m.name == name] for name in ("/hooked", "/own"))
+    assert len(mine) == len(theirs) == 2
+    for a, b in zip(mine, theirs, strict=True):
+        assert a.dtype == b.dtype == np.float32 and np.array_equal(a, b)
+    assert hooked.points.dtype == own.points.dtype and np.array_equal(hooked.points, own.points)
+    shapes[-1][:] = 7.0  # the caller's array is not what the server keeps
+    assert np.array_equal(hooked.points, np.ones((3, 2, 3)))
+    hooked.remove()
+    with pytest.raises(RuntimeError, match="removed"):
+        viser_hooks.set_points(hooked, first)
