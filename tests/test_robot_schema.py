@@ -12,10 +12,11 @@ import pytest
 
 from cdm_console.cli import main
 from cdm_console.console import app
-from cdm_console.model.cdsm.description import SCHEMA as CDSM
-from cdm_console.model.lims.description import SCHEMA as LIMS
-from cdm_console.model.robot_file import parse_yaml, schema_fields
-from cdm_console.model.zylon.description import SCHEMA as ZYLON
+from cdm_console.model.cdsm.schema import SCHEMA as CDSM
+from cdm_console.model.lims.schema import SCHEMA as LIMS
+from cdm_console.model.robot_schema import schema_fields
+from cdm_console.model.yaml_rules import parse_yaml
+from cdm_console.model.zylon.schema import SCHEMA as ZYLON
 from cdm_console.registry import KITS, ROBOTS_DIR, get_kit
 
 

@@ -26,7 +26,8 @@ from pydantic import Field
 from cdm_console.calibration.fkin_fit import CalibrationError
 from cdm_console.calibration.table import CalibratedKinematics
 from cdm_console.model.lims.cables import FkinModel
-from cdm_console.model.robot_file import Section, load_yaml, validate
+from cdm_console.model.robot_file import load_yaml
+from cdm_console.model.robot_schema import Section, validate
 from cdm_console.sessions.store import is_safe_name, sessions_root
 
 SUMMARY_FILE = "calibration.yaml"

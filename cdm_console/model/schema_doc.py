@@ -1,9 +1,9 @@
-"""The robot-file reference (docs/robot-files.md), generated from the loaders' schemas.
+"""The robot-file reference (docs/robot-files.md), generated from the robots' schemas.
 
-Every field a loader's `SCHEMA` declares (`schema_fields`) is listed with what it expects (type;
+Every field a robot's `SCHEMA` declares (`schema_fields`) is listed with what it expects (type;
 for a quantity its dimension, accepted units and range) and the shipped robot file's value and
-source, which say what it means; entries by name appear as `<name>`, list items as `[]`. A robot
-whose loader declares no schema yet is named as such. A test keeps the document current:
+source, which say what it means; entries by name appear as `<name>`, list items as `[]`. A test
+keeps the document current:
 
     python -m cdm_console.model.schema_doc > docs/robot-files.md
 """
@@ -13,26 +13,27 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from cdm_console.model.robot_file import load_yaml, schema_fields
+from cdm_console.model.robot_file import load_yaml
+from cdm_console.model.robot_schema import schema_fields
 from cdm_console.resources import ROBOTS_DIR
 
-#: Shipped robot -> the module of its robot-file loader.
-LOADERS = {
-    "lims_elbow": "cdm_console.model.lims.description",
-    "cdsm_3dof": "cdm_console.model.cdsm.description",
-    "zylon_6dof": "cdm_console.model.zylon.description",
+#: Shipped robot -> the module of its robot-file schema.
+SCHEMAS = {
+    "lims_elbow": "cdm_console.model.lims.schema",
+    "cdsm_3dof": "cdm_console.model.cdsm.schema",
+    "zylon_6dof": "cdm_console.model.zylon.schema",
 }
 
 HEADER = """# Robot-file reference
 
-Generated from the loaders' schemas by `python -m cdm_console.model.schema_doc > docs/robot-files.md`;
+Generated from the robots' schemas by `python -m cdm_console.model.schema_doc > docs/robot-files.md`;
 `tests/test_docs.py` fails when it is out of date. A robot file is `robots/<name>/robot.yaml`.
 A physical number is written `{value: 31, unit: mm, source: "Appendix"}` and converted to SI on
 load; *expects* gives the type, or the dimension, the accepted units and the range (in SI); *shipped*
 is the value in the shipped file, whose `source` says where it comes from and so what it means.
 `<name>` stands for any entry of a mapping by name, `[]` for any item of a list. Unknown, missing
 and duplicate keys, values out of range and broken relations between fields (listed with each
-section's checks in its loader) are refused with one line naming the file, the field and what was
+section's checks in its schema) are refused with one line naming the file, the field and what was
 expected.
 """
 
@@ -75,12 +76,9 @@ def _row(field: dict[str, Any], value: Any) -> str:
 def render() -> str:
     """The whole reference, as Markdown."""
     parts = [HEADER]
-    for robot, module in LOADERS.items():
-        schema = getattr(importlib.import_module(module), "SCHEMA", None)
-        parts.append(f"\n## `{robot}` (`robots/{robot}/robot.yaml`, loaded by `{module}`)\n")
-        if schema is None:
-            parts.append("Its loader declares no schema yet: the loader checks its fields in code.\n")
-            continue
+    for robot, module in SCHEMAS.items():
+        schema = importlib.import_module(module).SCHEMA
+        parts.append(f"\n## `{robot}` (`robots/{robot}/robot.yaml`, schema `{module}`)\n")
         data = load_yaml(ROBOTS_DIR / robot / "robot.yaml")
         parts.append("| field | expects | shipped | source / meaning |\n| --- | --- | --- | --- |")
         parts.extend(_row(field, _shipped(data, field["path"])) for field in schema_fields(schema))

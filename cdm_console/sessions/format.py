@@ -32,7 +32,8 @@ import numpy as np
 import yaml
 from pydantic import ConfigDict, Field
 
-from cdm_console.model.robot_file import Section, load_yaml, validate
+from cdm_console.model.robot_file import load_yaml
+from cdm_console.model.robot_schema import Section, validate
 from cdm_console.sessions.store import SessionError
 
 #: Version of this layout, stored in session.yaml.

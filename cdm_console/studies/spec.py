@@ -16,7 +16,7 @@ from typing import Annotated, Any
 import numpy as np
 from pydantic import Field
 
-from cdm_console.model.robot_file import ParamValue, Section, validate
+from cdm_console.model.robot_schema import ParamValue, Section, validate
 from cdm_console.params import ParamError, ParamSet
 from cdm_console.registry import get_kit
 from cdm_console.sessions.store import validate_name

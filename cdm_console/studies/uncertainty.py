@@ -15,7 +15,8 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from cdm_console.model.robot_file import ParamValue, Section, load_yaml, relation, validate
+from cdm_console.model.robot_file import load_yaml
+from cdm_console.model.robot_schema import ParamValue, Section, relation, validate
 from cdm_console.registry import ROBOTS_DIR
 from cdm_console.studies.spec import StudyError
 

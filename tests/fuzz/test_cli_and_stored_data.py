@@ -16,7 +16,7 @@ import yaml
 from sessions.conftest import run_recorded  # tests/sessions (tests/ is on the path)
 
 from cdm_console.cli import main
-from cdm_console.model.robot_file import parse_yaml
+from cdm_console.model.yaml_rules import parse_yaml
 
 from .conftest import SEED, assert_one_line
 

@@ -25,7 +25,8 @@ import yaml
 from cdm_console.cli import main
 from cdm_console.model.cdsm import description as cdsm_description
 from cdm_console.model.lims import description as lims_description
-from cdm_console.model.robot_file import RobotFileError, parse_yaml
+from cdm_console.model.robot_file import RobotFileError, validated
+from cdm_console.model.yaml_rules import parse_yaml
 from cdm_console.model.zylon import description as zylon_description
 from cdm_console.registry import KITS, ROBOTS_DIR, get_kit
 
@@ -120,10 +121,11 @@ def folders(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 
 @pytest.fixture
 def in_memory(monkeypatch: pytest.MonkeyPatch) -> dict[Path, Any]:
-    """Robot files served from memory: path -> parsed tree (the robot modules read through `load_yaml`)."""
+    """Robot files served from memory: path -> parsed tree, validated by the robot's schema as a read file is."""
     trees: dict[Path, Any] = {}
     for module in (lims_description, cdsm_description, zylon_description):
-        monkeypatch.setattr(module, "load_yaml", lambda path: copy.deepcopy(trees[path]))
+        monkeypatch.setattr(module, "load_validated",
+                            lambda path, schema: validated(copy.deepcopy(trees[path]), schema, path))
     return trees
 
 

@@ -4,7 +4,7 @@ The plant integrates the rigid-body terms identified from this model's rnea and 
 its aba (model/planar_rigid_body.py); the controllers never see it (they use the paper's regressor with their
 own estimate of pi). The URDF is generated from the
 robot file (urdf.py); `build_model` refuses one whose links disagree with the file. What the plant
-takes from the model is stored once per URDF and links (`identified_arm`, model/identified_store.py).
+takes from the model is stored once per URDF and links (`identified_arm`, model/derived_store.py).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 from cdm_console.model.cdsm.description import CdsmDescription
 from cdm_console.model.cdsm.regressor import GRAVITY_M_S2, N_PARAMS
 from cdm_console.model.cdsm.urdf import JOINT_NAMES
-from cdm_console.model.identified_store import identified
+from cdm_console.model.derived_store import derived
 from cdm_console.model.planar_rigid_body import identify
 from cdm_console.model.robot_file import RobotFileError
 from cdm_console.model.urdf_file import read_urdf_model, read_urdf_text
@@ -47,7 +47,7 @@ def identified_arm(desc: CdsmDescription) -> tuple[np.ndarray, np.ndarray]:
                 "links": link_parameters(model, desc.arm.lengths_m, 0.0)}
 
     inputs = (read_urdf_text(desc.urdf_path, desc.file), desc.paper_pi(0.0), lengths, GRAVITY_M_S2)
-    arrays = identified("cdsm-arm", inputs, from_pinocchio)
+    arrays = derived("cdsm-arm", inputs, from_pinocchio)
     return arrays["rigid_body"], arrays["links"]
 
 

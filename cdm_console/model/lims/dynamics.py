@@ -10,7 +10,7 @@ Sign convention: theta > 0 lowers the forearm; g(theta) = dV/dtheta, so the equa
 is J th'' + B0 th' + h = tau (the Appendix's form, eq. 3).
 
 The plant integrates the series identified from this model (`ElbowDynamics.series`), which are
-stored once per URDF, link and load (model/identified_store.py): a run of an unchanged model loads
+stored once per URDF, link and load (model/derived_store.py): a run of an unchanged model loads
 them and builds the Pinocchio model only for what needs it live (energy, the console's view, the
 scripted hand, the stick).
 """
@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from cdm_console.model.identified_store import identified
+from cdm_console.model.derived_store import derived
 from cdm_console.model.lims.description import LimsDescription
 from cdm_console.model.lims.trig_series import SeriesError, TrigSeries, identify
 from cdm_console.model.robot_file import RobotFileError
@@ -176,13 +176,13 @@ class ElbowDynamics:
     def series(self) -> ElbowSeries:
         """J, g, c and the tip position as trigonometric series identified from the Pinocchio model, loaded
         when stored for this URDF, link and load."""
-        arrays = identified("lims-elbow", self._model_inputs, self._identify_series)
+        arrays = derived("lims-elbow", self._model_inputs, self._identify_series)
         return ElbowSeries(*(TrigSeries(arrays[f"{name}.a"], arrays[f"{name}.b"]) for name in SERIES_NAMES))
 
     def stored_gravity(self, theta: float) -> float:
         """`gravity(theta)` from live Pinocchio, stored like the series: where a run starts at rest. (The
         series' g is an ulp away, and a closed loop with quantised sensors makes an ulp visible.)"""
-        arrays = identified("lims-elbow-gravity", (*self._model_inputs, theta),
+        arrays = derived("lims-elbow-gravity", (*self._model_inputs, theta),
                             lambda: {"g": np.array([self.gravity(theta)])})
         return float(arrays["g"][0])
 

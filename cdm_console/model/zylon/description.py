@@ -8,12 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, model_validator
 
-from cdm_console.model.robot_file import Claim, Quantity, Section, load_yaml, relation, validate
+from cdm_console.model.robot_file import load_validated
 from cdm_console.resources import ROBOTS_DIR
 
 #: Folder of this robot's files.
@@ -94,111 +92,6 @@ class ZylonDescription:
     step_amplitude_rad: float
 
 
-PerModule = Annotated[tuple[float, ...], Quantity("length", per_item=True)]
-
-
-class InertiaModel(Section):
-    """How link inertia is derived (Table 2 gives none)."""
-
-    value: Literal["solid_cylinder"]
-    unit: Literal["-"]
-    source: str = Field(min_length=1)
-
-
-class ArmSection(Section):
-    """The six modules (Table 2), base to tip: one value per module in each list."""
-
-    module_mass: Annotated[tuple[float, ...], Quantity("mass", per_item=True)]
-    module_com: PerModule = Field(description="CoM from the module's joint axis, along the link")
-    link_length: PerModule
-    pulley_radius: PerModule
-    cable_length: PerModule
-    joint_limit: Annotated[float, Quantity("angle", maximum=3.1416)]
-    gravity: Annotated[float, Quantity("acceleration", maximum=100.0)]
-    inertia_model: InertiaModel
-
-    @model_validator(mode="after")
-    def _one_per_module(self) -> ArmSection:
-        n = len(self.module_mass)
-        for key in ("module_com", "link_length", "pulley_radius", "cable_length"):
-            if len(getattr(self, key)) != n:
-                raise relation(f"{key}.value", f"expected {n} numbers (one per module, as module_mass), "
-                                               f"got {len(getattr(self, key))}")
-        return self
-
-
-def _cable_entry(dimension: str) -> Any:
-    return Annotated[dict, Quantity(dimension, extra_keys=("uncertainty",))]
-
-
-class CableSection(Section):
-    """Four-element (Burgers) cable model of Table 1 with its uncertainty, and the pretension."""
-
-    k1: _cable_entry("strain_stiffness")
-    c2: _cable_entry("strain_damping")
-    k3: _cable_entry("strain_stiffness")
-    c3: _cable_entry("strain_damping")
-    pretension: Annotated[float, Quantity("force")]
-
-
-class SensorsSection(Section):
-    """Resolutions of the sampled sensor model (`sensing: sampled`)."""
-
-    joint_encoder_bits: Annotated[float, Quantity("count", maximum=64)]
-    tension_resolution: Annotated[float, Quantity("force")]
-
-
-class ControllerSection(Section):
-    """Default gains, one per joint."""
-
-    kp3: Annotated[tuple[float, ...], Quantity("gain_per_rad", per_item=True)]
-    kp4: Annotated[tuple[float, ...], Quantity("lead", per_item=True)]
-
-
-class ExperimentSection(Section):
-    """The random-step run of Section 2.6.2; its whole length is bounded by MAX_RUN_S."""
-
-    hold: Annotated[float, Quantity("time")]
-    step_interval: Annotated[float, Quantity("time")]
-    last_interval: Annotated[float, Quantity("time")]
-    steps: Annotated[float, Quantity("ratio", maximum=1000)]
-    step_amplitude: Annotated[float, Quantity("angle")]
-
-    @model_validator(mode="after")
-    def _bounded(self) -> ExperimentSection:
-        if self.steps != int(self.steps) or self.steps < 2:
-            raise relation("steps", f"expected a whole number >= 2, got {self.steps:g}")
-        if run_length_s(self.hold, self.step_interval, self.last_interval, int(self.steps)) > MAX_RUN_S:
-            raise relation("hold", f"hold + (steps - 2) x step_interval + 2 x last_interval must be at most "
-                                   f"{MAX_RUN_S:g} s")
-        return self
-
-
-class ZylonFile(Section):
-    """`robots/zylon_6dof/robot.yaml`."""
-
-    name: str = Field(min_length=1)
-    title: str = Field(min_length=1)
-    arm: ArmSection
-    cable: CableSection
-    sensors: SensorsSection
-    controller: ControllerSection
-    experiment: ExperimentSection
-    claims: list[Claim] | None = Field(None, description="the paper's claims and how the simulation checks them")
-
-    @model_validator(mode="after")
-    def _gains_per_joint(self) -> ZylonFile:
-        n = len(self.arm.module_mass)
-        for key in ("kp3", "kp4"):
-            if len(getattr(self.controller, key)) != n:
-                raise relation(f"controller.{key}.value", f"expected {n} numbers (one per joint)")
-        return self
-
-
-SCHEMA = ZylonFile
-"""What robot.yaml may contain (validated by cdm_console.model.robot_file, quantities to SI)."""
-
-
 def run_length_s(hold_s: float, step_interval_s: float, last_interval_s: float, steps: int) -> float:
     """Length of the random-step run: the hold, steps - 2 intervals, then the last two intervals."""
     return hold_s + (steps - 2) * step_interval_s + 2 * last_interval_s
@@ -207,7 +100,7 @@ def run_length_s(hold_s: float, step_interval_s: float, last_interval_s: float, 
 def load_description(path: Path | None = None) -> ZylonDescription:
     """Parse and validate robot.yaml (default: the shipped one)."""
     path = path or ROBOT_DIR / "robot.yaml"
-    data = validate(load_yaml(path), SCHEMA, path)
+    data = load_validated(path, "cdm_console.model.zylon.schema:SCHEMA")
     arm, cable, ctrl, exp = data["arm"], data["cable"], data["controller"], data["experiment"]
     mass, radius, length = (np.array(arm[k]) for k in ("module_mass", "pulley_radius", "link_length"))
     geometry = ArmGeometry(

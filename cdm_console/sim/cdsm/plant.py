@@ -7,7 +7,7 @@ Segment tensions follow by capstan friction (routing.py), the generalised joint 
 J tau0 + external - F q_dot, and the joint accelerations are those of the model built from the URDF
 with Pinocchio: its rigid-body terms are identified from Pinocchio's rnea and checked there against
 its crba and aba (model/planar_rigid_body.py) the first time a plant is built from this URDF and
-these links, and stored (model/identified_store.py); they are evaluated compiled at every
+these links, and stored (model/derived_store.py); they are evaluated compiled at every
 plant step (the plant's pi is the truth; the controllers keep their own estimate). Each slider
 obeys eq. (8)-(9): tau_m = D tau0 + (J_m + J_s) theta_ddot + D (M_T x_ddot + C_T x_dot), read
 with x positive where the cable is reeled in (the paper's minus sign is its direction
