@@ -285,6 +285,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:  # a Ctrl-C that no command handled (e.g. during start-up): one line, not a traceback
         print("cdm-console: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader left (`| head`): stop quietly, as a shell tool does
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # the exit's flush must not meet the pipe
+        return 141
     except Exception as exc:  # a bug, not a refusal: still one line, the traceback on request
         if os.environ.get(DEBUG_ENV):
             raise

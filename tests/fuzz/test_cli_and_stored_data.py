@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import copy
 import random
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -111,3 +113,14 @@ def test_corrupted_session_yaml_is_one_line_everywhere(good: Path, sessions_root
     assert "good" in captured.out
     for line in captured.err.strip().splitlines():
         assert "is unreadable" in line and "session.yaml" in line, line
+
+
+def test_a_reader_that_leaves_the_pipe_early_ends_the_run_quietly() -> None:
+    """`cdm-console run --json | head -c 100`: the pipe closes before the metrics are written."""
+    command = "import sys; from cdm_console.cli import main; sys.exit(main(['run', '--json']))"
+    process = subprocess.Popen([sys.executable, "-c", command], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    process.stdout.close()  # nothing is written before the run ends, so the first write finds no reader
+    stderr = process.stderr.read()
+    assert process.wait(timeout=300) == 141, stderr
+    assert "Broken pipe" not in stderr and "internal error" not in stderr and "Traceback" not in stderr
