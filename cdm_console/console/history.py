@@ -17,8 +17,10 @@ class SignalHistory:
     def __init__(self, names: Iterable[str], capacity: int = 4096) -> None:
         self.names: tuple[str, ...] = tuple(dict.fromkeys(names))
         self._index = {name: i for i, name in enumerate(self.names)}
-        self._t = np.zeros(capacity)
-        self._values = np.full((capacity, len(self.names)), np.nan)
+        # Each sample is stored twice, in its slot and one capacity further on: the newest samples then always
+        # lie in one run of rows, so a window is a slice of the buffer, never a gather across its wrap.
+        self._t = np.zeros(2 * capacity)
+        self._values = np.full((2 * capacity, len(self.names)), np.nan)
         self._capacity = capacity
         self._count = 0
         self._head = 0
@@ -39,7 +41,8 @@ class SignalHistory:
             i = self._index.get(name)
             if i is not None:
                 row[i] = value
-        self._t[self._head] = t
+        self._values[self._head + self._capacity] = row
+        self._t[self._head] = self._t[self._head + self._capacity] = t
         self._head = (self._head + 1) % self._capacity
         self._count = min(self._count + 1, self._capacity)
 
@@ -56,20 +59,29 @@ class SignalHistory:
 
     def windows(self, groups: Iterable[Iterable[str]], span_s: float, max_points: int) -> list[tuple[np.ndarray, ...]]:
         """`window` for each group of names (one per chart), finding the window's rows once for all of them."""
-        rows = (np.arange(self._count) + self._head - self._count) % self._capacity
-        t = self._t[rows]
-        if t.size:
-            rows = rows[t >= t[-1] - span_s]
+        groups = [list(names) for names in groups]
+        hi = self._head + self._capacity
+        lo = hi - self._count
+        t = self._t[lo:hi]
+        keep = t >= t[-1] - span_s if t.size else np.ones(0, dtype=bool)
+        first = lo + int(np.argmax(keep)) if keep.size else hi
+        if keep[first - lo:].all():  # the window is the newest rows (time runs forward): a slice
+            if np.isfinite(self._values[first:hi]).all():  # and every chart keeps every row: one gather for all
+                return self._shared(_thinned_slice(first, hi, max_points), groups)
+            rows = np.arange(first, hi)
+        else:
+            rows = np.arange(lo, hi)[keep]
         finite = np.isfinite(self._values[rows])
-        if finite.all():  # every chart keeps every row: thin and gather them once, for all the charts
-            return self._shared(_thin(rows, max_points), [list(names) for names in groups])
-        return [self._thinned(rows, finite, list(names), max_points) for names in groups]
+        if finite.all():
+            return self._shared(_thin(rows, max_points), groups)
+        return [self._thinned(rows, finite, names, max_points) for names in groups]
 
-    def _shared(self, order: np.ndarray, groups: list[list[str]]) -> list[tuple[np.ndarray, ...]]:
-        """Each group's columns from the same thinned `order` of rows (one gather; the t column is shared)."""
-        t = self._t[order]
-        block = np.ascontiguousarray(self._values[order].T)  # one contiguous row per signal
-        missing = np.full(order.size, np.nan)
+    def _shared(self, order: slice | np.ndarray, groups: list[list[str]]) -> list[tuple[np.ndarray, ...]]:
+        """Each group's columns from the same thinned `order` of rows (one gather; the t column is shared).
+        Always copies: the charts keep what they are sent, and the buffer moves on."""
+        t = self._t[order].copy()
+        block = self._values[order].T.copy()  # one contiguous row per signal
+        missing = np.full(t.size, np.nan)
         return [(t, *(block[self._index[name]] if name in self._index else missing.copy() for name in names))
                 for names in groups]
 
@@ -88,3 +100,9 @@ def _thin(order: np.ndarray, max_points: int) -> np.ndarray:
     """Every k-th of these rows, at most `max_points`, counted from the newest so the latest value is always drawn."""
     stride = max(1, -(-order.size // max_points))
     return order[::-1][::stride][::-1]
+
+
+def _thinned_slice(first: int, hi: int, max_points: int) -> slice:
+    """`_thin` of the rows first..hi-1, as a slice."""
+    stride = max(1, -(-(hi - first) // max_points))
+    return slice(hi - 1 - stride * ((hi - first - 1) // stride), hi, stride) if hi > first else slice(hi, hi)

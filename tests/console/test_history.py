@@ -49,3 +49,14 @@ def test_charts_get_the_same_columns_whether_or_not_another_signal_is_undefined(
         assert len(shared) == len(own) and len(shared[0]) <= 100
         for x, y in zip(shared, own, strict=True):
             assert np.array_equal(x, y, equal_nan=True)
+
+
+def test_a_window_taken_stays_what_it_was_while_the_buffer_moves_on() -> None:
+    history = SignalHistory(["a"], capacity=50)
+    for k in range(80):
+        history.append(0.01 * k, {"a": float(k)})
+    t, a = history.window(["a"], 0.1, max_points=100)
+    kept = (t.copy(), a.copy())
+    for k in range(80, 200):  # overwrites every slot the window came from
+        history.append(0.01 * k, {"a": -1.0})
+    assert np.array_equal(t, kept[0]) and np.array_equal(a, kept[1]) and a[-1] == 79.0
