@@ -8,7 +8,9 @@ import py_compile
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from cdm_console.bench import command
 from cdm_console.bench.command import stale_bytecode, target_lines
 from cdm_console.sim.recorder import Recorder
 
@@ -35,6 +37,19 @@ def test_each_target_is_judged_on_its_own_figure() -> None:
     assert _line(lines, "lims_elbow run --json to its first work").endswith(": met")
     assert _line(lines, "zylon_6dof run --json to its first work").endswith("NOT met")
     assert not any(line.startswith(("help process peak RSS", "help run")) for line in lines)
+
+
+def test_a_whole_process_figure_is_the_median_of_its_samples(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Median wall, CPU and first work; the largest peak memory; a failed sample's exit code is not hidden."""
+    samples = iter([{"wall_s": 0.5, "cpu_s": 0.4, "first_work_s": 0.30, "rss_mb": 50.0, "rc": 0, "stdout": "a"},
+                    {"wall_s": 0.3, "cpu_s": 0.6, "first_work_s": 0.20, "rss_mb": 52.0, "rc": 1, "stdout": "b"},
+                    {"wall_s": 0.4, "cpu_s": 0.5, "first_work_s": 0.25, "rss_mb": 51.0, "rc": 0, "stdout": "c"}])
+    monkeypatch.setattr(command, "_one_process", lambda module, *argv: next(samples))
+    monkeypatch.setattr(command, "PROCESS_SAMPLES", 3)
+    figure = command._process("cdm_console.cli", "run", "--json")
+    assert (figure["wall_s"], figure["cpu_s"], figure["first_work_s"], figure["rss_mb"]) == (0.4, 0.5, 0.25, 52.0)
+    assert figure["first_work_range_s"] == (0.20, 0.30)
+    assert (figure["rc"], figure["stdout"]) == (1, "b")
 
 
 def test_recorder_views_are_the_rows_without_a_copy() -> None:

@@ -3,7 +3,8 @@
 Prints the machine and its load, whether the numba caches were cold, each experiment's loop
 (real-time factor by wall and by CPU time), the LIMS Exp 1 loop beside the independent reference
 of `bench.reference`, and whole processes (start-up, `run --json`, the reference) with their
-wall time and peak memory. CPU times are shown because a shared machine inflates wall times.
+wall time and peak memory, each the median of `PROCESS_SAMPLES` processes (a shared machine's speed
+moves between two of them). CPU times are shown because a shared machine inflates wall times.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import json
 import os
 import platform
 import resource
+import statistics
 import subprocess
 import sys
 import time
@@ -77,7 +79,22 @@ _MEASURED = ("import atexit, os, runpy, sys\n"
              "runpy.run_module(sys.argv[0], run_name='__main__', alter_sys=True)\n")
 
 
+#: Processes run per whole-process figure; the table gives their median (and the range of first work).
+PROCESS_SAMPLES = 3
+
+
 def _process(module: str, *argv: str) -> dict[str, Any]:
+    """`_one_process` `PROCESS_SAMPLES` times: the median wall, CPU and first work, the largest peak memory, the
+    first work's range, and the last exit code and output that is not 0 (else the last)."""
+    samples = [_one_process(module, *argv) for _ in range(PROCESS_SAMPLES)]
+    failed = [sample for sample in samples if sample["rc"] != 0]
+    first_work = [sample["first_work_s"] for sample in samples]
+    medians = {key: statistics.median(sample[key] for sample in samples) for key in ("wall_s", "cpu_s", "first_work_s")}
+    return {**(failed or samples)[-1], **medians, "rss_mb": max(sample["rss_mb"] for sample in samples),
+            "first_work_range_s": (min(first_work), max(first_work))}
+
+
+def _one_process(module: str, *argv: str) -> dict[str, Any]:
     """Run `python -m module argv...` to its end: wall time, CPU time and peak resident memory (MB)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
@@ -156,16 +173,19 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"the independent numpy reference (bench/reference.py) {ref_sim / figures['loop_s']:.1f}x by wall, "
               f"{ref_sim / figures['loop_cpu_s']:.1f}x by CPU; the loop is {figures['loop_s'] / wall:.1f}x faster by "
               f"wall, {figures['loop_cpu_s'] / cpu:.1f}x by CPU time (reference MAE {figures['mae_deg']:.6f} deg)")
-        print(f"  reference whole process: {reference['wall_s']:.2f} s wall, {reference['cpu_s']:.2f} s CPU, "
+        print(f"  reference whole process (median of {PROCESS_SAMPLES}): {reference['wall_s']:.2f} s wall, "
+              f"{reference['cpu_s']:.2f} s CPU, "
               f"peak RSS {reference['rss_mb']:.0f} MB")
-    print(f"\n{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s} {'first work s':>13s}")
+    print(f"\nwhole processes, the median of {PROCESS_SAMPLES} each (first work: median, and its range):")
+    print(f"{'whole process':44s} {'wall s':>8s} {'CPU s':>7s} {'peak RSS MB':>12s} {'first work s':>13s}")
     commands = [("cdm-console --help", ["--help"])]
     commands += [(f"cdm-console run --robot {robot} --json", ["run", "--robot", robot, "--json"]) for robot in robots]
     processes = {}
     for label, argv in commands:
         processes[argv[-2] if argv[0] == "run" else "help"] = result = _process("cdm_console.cli", *argv)
         failed = "" if result["rc"] == 0 else f"  (exit code {result['rc']})"
-        first = "" if argv[0] != "run" else f" {result['first_work_s']:13.2f}"
+        low, high = result["first_work_range_s"]
+        first = "" if argv[0] != "run" else f" {result['first_work_s']:13.2f} ({low:.2f}-{high:.2f})"
         print(f"{label:44s} {result['wall_s']:8.2f} {result['cpu_s']:7.2f} {result['rss_mb']:12.0f}{first}{failed}",
               flush=True)
     print("\nissue targets (loops by CPU time; whole processes by wall time, which a loaded machine inflates):")
