@@ -98,6 +98,10 @@ def test_missing_internals_fail_loudly() -> None:
         viser_hooks.gui_handle(bare, "x")
     with pytest.raises(ViserInternalsChanged):
         viser_hooks.handle_uuid(object())
+    with pytest.raises(ViserInternalsChanged):
+        viser_hooks.set_pose(SimpleNamespace(), position=(0.0, 0.0, 0.0))
+    with pytest.raises(ViserInternalsChanged):
+        viser_hooks.set_points(SimpleNamespace(), np.zeros((1, 2, 3)))
 
 
 def test_uplot_data_set_through_the_hook_is_what_visers_own_assignment_sends(
