@@ -47,8 +47,8 @@ def stale_bytecode(sources: Iterable[Path]) -> list[Path]:
 def _bytecode() -> str:
     """Whether the package's loaded modules have cached bytecode (PYTHONDONTWRITEBYTECODE with an editable
     checkout leaves none, and every process then compiles ~70 modules: ~0.1 s of a LIMS run)."""
-    loaded = [Path(m.__file__) for name, m in list(sys.modules.items())
-              if name.split(".")[0] == "cdm_console" and getattr(m, "__file__", None)]
+    loaded = [Path(m.__file__) for name, m in list(sys.modules.items())  # Python sources (not the compiled kernels)
+              if name.split(".")[0] == "cdm_console" and str(getattr(m, "__file__", None)).endswith(".py")]
     stale = stale_bytecode(loaded)
     if not stale:
         return f"bytecode: cached for all {len(loaded)} loaded package modules"
