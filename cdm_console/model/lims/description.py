@@ -1,4 +1,4 @@
-"""The LIMS elbow robot file: its schema and the immutable description loaded from it.
+"""The LIMS elbow robot file: the immutable description loaded from it (its schema: `model/lims/schema.py`).
 
 The description keeps three kinds of numbers apart: the mechanism as built (geometry, link,
 cables, actuator, sensors, rates), what controllers may know (`nominal`) and what only the

@@ -1,7 +1,8 @@
 """What the Zylon arm IS, read from `robots/zylon_6dof/robot.yaml` and converted to SI.
 
-Each number in the file is ``{value, unit, source}`` (lists for per-module values); the schema
-below (`SCHEMA`) refuses a missing field, an unknown unit or a non-physical value naming the field.
+Each number in the file is ``{value, unit, source}`` (lists for per-module values); its schema
+(`model/zylon/schema.py`) refuses a missing field, an unknown unit or a non-physical value naming
+the field.
 """
 
 from __future__ import annotations
