@@ -1,7 +1,7 @@
 """What the 3-DOF CDSM is: `robots/cdsm_3dof/robot.yaml` loaded into SI dataclasses.
 
-Every number in the file is {value, unit, source}; the project's robot-file validator refuses unknown
-keys, wrong units and non-physical values, and a number without a source is refused here.
+Every number in the file is {value, unit, source}; its schema (`model/cdsm/schema.py`) refuses unknown
+keys, wrong units, non-physical values and a number without a source.
 The routing recipe of the file is expanded here into the 36 attachment points of `CableRouting`.
 """
 
