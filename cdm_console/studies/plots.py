@@ -155,13 +155,14 @@ def tuning_history(spec: StudySpec, rows: list[dict[str, Any]], reference: float
     ax.plot(runs[~feasible], values[~feasible], "x", color="#d62728", ms=5, label="outside constraints")
     best = np.minimum.accumulate(np.where(feasible & np.isfinite(values), values, np.inf))
     ax.step(runs, np.where(np.isfinite(best), best, np.nan), where="post", color="black", label="best so far")
-    if reference is not None:
+    if reference is not None and math.isfinite(reference):  # run 0 may have failed: then there is no line to draw
         ax.axhline(reference, color="#2ca02c", ls="--", label=f"paper's gains {reference:.4g}")
     if np.isfinite(best).any():
         i = int(np.argmin(best))
         ax.annotate(f"best {best[i]:.4g} (run {runs[i]})", (runs[i], best[i]), textcoords="offset points",
                     xytext=(10, 15), arrowprops={"arrowstyle": "->"})
-    ax.set_yscale("log" if np.nanmin(values[np.isfinite(values)], initial=1) > 0 else "linear")
+    finite = values[np.isfinite(values)]
+    ax.set_yscale("log" if finite.size and finite.min() > 0 else "linear")  # log needs a positive value to scale
     ax.set_xlabel("run")
     ax.set_ylabel(spec.objective)
     ax.set_title(f"{spec.name}: tuning {', '.join(spec.tuning.gains)} ({len(rows)} of {spec.tuning.budget} runs)")
