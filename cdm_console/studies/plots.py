@@ -161,8 +161,11 @@ def tuning_history(spec: StudySpec, rows: list[dict[str, Any]], reference: float
         i = int(np.argmin(best))
         ax.annotate(f"best {best[i]:.4g} (run {runs[i]})", (runs[i], best[i]), textcoords="offset points",
                     xytext=(10, 15), arrowprops={"arrowstyle": "->"})
-    finite = values[np.isfinite(values)]
-    ax.set_yscale("log" if finite.size and finite.min() > 0 else "linear")  # log needs a positive value to scale
+    # log only over a range of positive objectives: one value (the first row) leaves no decade to span, and
+    # matplotlib's log axis then collapses to zero height
+    drawn = values[np.isfinite(values)]
+    spans = drawn.size > 0 and drawn.min() > 0 and np.log10(drawn.max()) > np.log10(drawn.min())
+    ax.set_yscale("log" if spans else "linear")
     ax.set_xlabel("run")
     ax.set_ylabel(spec.objective)
     ax.set_title(f"{spec.name}: tuning {', '.join(spec.tuning.gains)} ({len(rows)} of {spec.tuning.budget} runs)")

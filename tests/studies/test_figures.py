@@ -1,5 +1,6 @@
-"""A tuning study's figure draws whatever its runs returned, with no warning: run 0 failed (no reference
-line), every run failed, an objective of zero (no log scale), runs outside the constraints."""
+"""A tuning study's figure draws whatever its runs returned, with no warning: the first row alone, run 0
+failed (no reference line), every run failed, an objective of zero (no log scale), runs outside the
+constraints."""
 
 from __future__ import annotations
 
@@ -23,15 +24,18 @@ def _row(run: int, mae: float, tau: float = 0.0, status: str = "ok") -> dict:
 
 @pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize(("rows", "scale"), [
+    ([_row(0, 5.763156033261726)], "linear"),
     ([_row(0, math.nan)], "linear"),
-    ([_row(0, 0.0016, status="diverged"), _row(1, 0.002)], "log"),
+    ([_row(0, 0.0016, status="diverged"), _row(1, 0.002), _row(2, 0.003)], "log"),
     ([_row(0, math.nan), _row(1, math.nan), _row(2, math.nan)], "linear"),
     ([_row(0, 0.0), _row(1, 0.002)], "linear"),
     ([_row(0, 0.0016, tau=0.3), _row(1, 0.002, tau=0.1)], "log"),
-    ([_row(2, 0.0017)], "log"),
-], ids=["run 0 failed", "run 0 diverged", "every run failed", "a zero objective", "none within", "no run 0"])
+    ([_row(2, 0.0017)], "linear"),
+], ids=["the first row only", "run 0 failed", "run 0 diverged", "every run failed", "a zero objective", "none within",
+        "no run 0"])
 def test_the_tuning_figure_draws_every_outcome(rows: list[dict], scale: str) -> None:
-    """The objective axis is logarithmic where every objective drawn is positive, else linear."""
+    """The objective axis is logarithmic where the objectives drawn are positive and span a range, else linear
+    (the first row's figure, one value, collapsed a log axis to zero height: divide by zero in matplotlib)."""
     (figure,) = figures(SPEC, rows, "mae_deg")
     FigureCanvasAgg(figure).draw()
     assert figure.axes[0].get_yscale() == scale
